@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.24)
+project(mvp_slam LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(MVP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MVP_BUILD_TESTS "Build the tests" ON)
+option(MVP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(MVP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+include(cmake/mvp_library.cmake)
+
+# One library per top-level folder; dependencies point one way (see docs/architecture.md).
+mvp_add_library(core    DEPENDS Eigen3::Eigen Ceres::ceres ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
+mvp_add_library(factors DEPENDS mvp_core)
+mvp_add_library(backend DEPENDS mvp_factors)
+mvp_add_library(frontend DEPENDS mvp_backend)
+mvp_add_library(semantics DEPENDS mvp_core)
+mvp_add_library(floorplan DEPENDS mvp_core)
+mvp_add_library(sim     DEPENDS mvp_core mvp_floorplan)
+mvp_add_library(eval    DEPENDS mvp_core)
+
+add_subdirectory(tools)
+
+if(MVP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MVP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,52 @@
+#pragma once
+// Modules wired by topic: every input port is fed by the enabled modules that output the same topic with
+// the same message type. Built from the YAML list `modules: [{name, type, enabled, params}]`; ports are
+// checked at construction, so a pipeline with a missing producer fails before any data is read.
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/pipeline/module.hpp"
+
+namespace mvp {
+
+class PipelineGraph {
+ public:
+  // `modules` is the configuration's `modules` key. Disabled entries are not created.
+  explicit PipelineGraph(const ConfigNode& root);
+
+  void start(const RunContext& context);
+  // threads == 0: one thread, messages delivered in a fixed order (bit-identical output for the same
+  // input). threads > 0: each module runs on its own worker thread.
+  void run(int threads, bool show_progress);
+
+  SourceModule& source() const { return *source_; }
+  std::vector<std::string> moduleNames() const;
+  // Per-module time spent in process()/finish(), seconds, and each module's own report.
+  nlohmann::json moduleReports() const;
+
+ private:
+  struct Node {
+    std::unique_ptr<Module> module;
+    std::string type;
+    double busy_s = 0.0;
+  };
+  struct Subscription {
+    std::size_t node;
+    std::string topic;
+  };
+
+  void connect(const std::string& source_name);
+  void runSequential(bool show_progress);
+  void runThreaded(bool show_progress);
+
+  std::vector<Node> nodes_;
+  SourceModule* source_ = nullptr;
+  std::size_t source_index_ = 0;
+  std::map<std::string, std::vector<std::size_t>> subscribers_;  // topic -> node indices
+};
+
+}  // namespace mvp

@@ -1,0 +1,36 @@
+// Subcommands of the command-line contract whose capability has not landed yet. They accept the contract's
+// arguments (so scripts can be written against them) and exit with a clear message.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "tools/commands.hpp"
+
+namespace mvp::tools {
+namespace {
+
+Command pending(CLI::App& app, const std::string& name, const std::string& description, const std::string& issue) {
+  auto* command = app.add_subcommand(name, description + " [not available yet]");
+  command->allow_extras();
+  return {command, [name, issue] {
+            std::fprintf(stderr, "mvp_slam: error: '%s' is not available yet (it lands with the %s issue)\n",
+                         name.c_str(), issue.c_str());
+            return 2;
+          }};
+}
+
+}  // namespace
+
+std::vector<Command> addPendingCommands(CLI::App& app) {
+  return {
+      pending(app, "simulate", "render a synthetic sequence to a dataset folder", "simulator"),
+      pending(app, "eval", "score a run against the reference trajectory and walls", "evaluation"),
+      pending(app, "plot", "plot plan, ground truth, estimate and matched walls", "evaluation"),
+      pending(app, "floorplan", "load, register and canonicalize a floor plan", "floor-plan"),
+      pending(app, "convert", "convert a ROS 2 bag (Hilti layout) to a dataset folder", "real-data ingestion"),
+      pending(app, "submit", "package runs as a Hilti challenge submission", "real-data ingestion"),
+      pending(app, "ablate", "run scenarios x configs x seeds and write the tables", "evaluation"),
+  };
+}
+
+}  // namespace mvp::tools

@@ -1,0 +1,19 @@
+#pragma once
+// Each subcommand of `mvp_slam` adds itself to the app and returns the action to run when it is chosen.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace mvp::tools {
+
+struct Command {
+  CLI::App* app;
+  std::function<int()> action;
+};
+
+Command addRunCommand(CLI::App& app);
+Command addListCommand(CLI::App& app);
+// Subcommands whose capability lands in a later issue: they parse their arguments and say so.
+std::vector<Command> addPendingCommands(CLI::App& app);
+
+}  // namespace mvp::tools

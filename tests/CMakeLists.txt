@@ -26,3 +26,8 @@ foreach(folder core factors backend frontend semantics floorplan sim eval tools 
     gtest_discover_tests(test_${folder} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The CLI tests run the program itself.
+if(TARGET test_tools)
+  add_dependencies(test_tools mvp_slam)
+endif()

@@ -38,7 +38,8 @@ double KannalaBrandt::distortedAngleDerivative(double theta) const {
 
 double KannalaBrandt::largestMonotonicAngle() const {
   // The derivative is 1 at theta = 0; scan for its first non-positive sample, then bisect the sign change.
-  constexpr int kSteps = 3600;  // 0.05 degree: a polynomial of this degree cannot dip and recover within it
+  // 0.05 degree steps: a calibrated lens's derivative has no dips narrower than that.
+  constexpr int kSteps = 3600;
   const double step = std::numbers::pi / kSteps;
   for (int i = 1; i <= kSteps; ++i) {
     const double theta = i * step;
@@ -112,11 +113,9 @@ bool KannalaBrandt::undistortAngle(double theta_d, double* theta) const {
     const double slope = distortedAngleDerivative(t);
     double next = slope > 0.0 ? t - residual / slope : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - t) <= 1e-15 * std::max(1.0, t)) {
-      t = next;
-      break;
-    }
+    const bool converged = std::abs(next - t) <= 1e-15 * std::max(1.0, t);
     t = next;
+    if (converged) break;
   }
   *theta = t;
   return true;

@@ -20,9 +20,17 @@ namespace {
 // The keys of run.json that modules may report and that the contract puts at top level.
 constexpr const char* kLiftedKeys[] = {"keyframes", "maps", "initializer", "time_to_metric_scale_s"};
 
+// A dataset file in DIR/mav0 (EuRoC layout) or DIR, as AslDataset looks for it; empty when absent.
+fs::path datasetFile(const std::string& dataset_dir, const std::string& relative) {
+  for (const fs::path& root : {fs::path(dataset_dir) / "mav0", fs::path(dataset_dir)}) {
+    if (fs::exists(root / relative)) return root / relative;
+  }
+  return {};
+}
+
 std::optional<StampedPose> readInitPose(const std::string& dataset_dir) {
-  const fs::path path = fs::path(dataset_dir) / "init_pose.tum";
-  if (!fs::exists(path)) return std::nullopt;
+  const fs::path path = datasetFile(dataset_dir, "init_pose.tum");
+  if (path.empty()) return std::nullopt;
   const std::vector<StampedPose> poses = readTum(path.string());
   if (poses.empty()) throw Error(path.string(), "", "init_pose.tum holds no pose");
   return poses.front();
@@ -43,14 +51,13 @@ Rig resolveRig(const std::string& dataset_dir, const std::string& calibration, c
         imu.empty() ? (fs::path(calibration).parent_path() / "kalibr_imu_chain.yaml").string() : imu;
     return loadKalibrRig(calibration, imu_path, masks);
   }
-  const fs::path calib = fs::path(dataset_dir) / "calib";
-  if (fs::exists(calib / "kalibr_imucam_chain.yaml")) {
+  const fs::path calib = datasetFile(dataset_dir, "calib");
+  if (!calib.empty() && fs::exists(calib / "kalibr_imucam_chain.yaml")) {
     return loadKalibrRig((calib / "kalibr_imucam_chain.yaml").string(), (calib / "kalibr_imu_chain.yaml").string(),
                          masks);
   }
-  for (const fs::path& mav0 : {fs::path(dataset_dir) / "mav0", fs::path(dataset_dir)}) {
-    if (fs::exists(mav0 / "cam0" / "sensor.yaml")) return loadEurocRig(mav0.string());
-  }
+  const fs::path euroc_camera = datasetFile(dataset_dir, "cam0/sensor.yaml");
+  if (!euroc_camera.empty()) return loadEurocRig(euroc_camera.parent_path().parent_path().string());
   throw Error(dataset_dir, "", "no rig: the dataset has no calib/kalibr_imucam_chain.yaml nor EuRoC sensor.yaml files, "
                                "and the configuration names no rig.calibration");
 }

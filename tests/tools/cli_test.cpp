@@ -1,0 +1,144 @@
+// The command line as a user meets it: help, list, one-line errors with non-zero exits.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "tests/support/shared_data.hpp"
+#include "tests/support/synthetic_dataset.hpp"
+
+namespace mvp {
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result runCli(const std::string& arguments) {
+  const std::string command = std::string(MVP_BINARY_DIR) + "/bin/mvp_slam " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (pipe && fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::size_t lineCount(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+
+const std::string kConfig = std::string(MVP_SOURCE_DIR) + "/configs/dead_reckoning.yaml";
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Result result = runCli("--help");
+  EXPECT_EQ(result.exit_code, 0);
+  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list"}) {
+    EXPECT_NE(result.output.find(std::string("  ") + name), std::string::npos) << name << "\n" << result.output;
+  }
+  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "convert", "submit", "ablate"}) {
+    EXPECT_EQ(runCli(std::string(name) + " --help").exit_code, 0) << name;
+  }
+}
+
+TEST(Cli, ListPrintsTheRegisteredModules) {
+  const Result result = runCli("list");
+  EXPECT_EQ(result.exit_code, 0);
+  for (const char* name : {"asl_source", "imu_dead_reckoning", "trajectory_sink"}) {
+    EXPECT_NE(result.output.find(name), std::string::npos) << result.output;
+  }
+}
+
+TEST(Cli, PendingSubcommandSaysSoAndFails) {
+  const Result result = runCli("simulate --scenario x --out /tmp/nowhere");
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.output.find("not available yet"), std::string::npos) << result.output;
+  EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+}
+
+// Bad configurations fail on one line naming the key, before the dataset is looked at: the dataset path
+// given here does not exist, so any mention of it would mean the data was opened first.
+class BadConfig : public ::testing::Test {
+ protected:
+  Result runWith(const std::string& yaml) {
+    const std::string dir = test::scratchDir();
+    std::ofstream(dir + "/bad.yaml") << yaml;
+    return runCli("-q run --config " + dir + "/bad.yaml --dataset /nonexistent/dataset --out " + dir + "/run");
+  }
+  void expectOneLineError(const Result& result, const std::string& expected) {
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+    EXPECT_NE(result.output.find(expected), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("/nonexistent/dataset"), std::string::npos) << result.output;
+  }
+};
+
+TEST_F(BadConfig, UnknownTopLevelKey) {
+  expectOneLineError(runWith("pipelin: {threads: 0}\nmodules:\n  - {name: s, type: asl_source}\n"),
+                     "key pipelin: unknown key");
+}
+
+TEST_F(BadConfig, UnknownNestedKey) {
+  expectOneLineError(
+      runWith("modules:\n  - {name: s, type: asl_source, params: {decode_imgs: false}}\n"),
+      "key modules[s].params.decode_imgs: unknown key");
+}
+
+TEST_F(BadConfig, UnknownModuleEntryKey) {
+  expectOneLineError(runWith("modules:\n  - {name: s, type: asl_source, enabeld: true}\n"),
+                     "key modules[s].enabeld: unknown key");
+}
+
+TEST_F(BadConfig, MissingRequiredKey) {
+  expectOneLineError(runWith("modules:\n  - {name: s}\n"), "key modules[s].type: required key is missing");
+}
+
+TEST_F(BadConfig, WrongType) {
+  expectOneLineError(runWith("pipeline: {threads: many}\nmodules:\n  - {name: s, type: asl_source}\n"),
+                     "key pipeline.threads: expected an integer, got 'many'");
+}
+
+TEST_F(BadConfig, MissingProducer) {
+  expectOneLineError(runWith("modules:\n  - {name: s, type: asl_source}\n  - {name: t, type: trajectory_sink}\n"),
+                     "module 't' input 'pose' has no producer");
+}
+
+TEST(Cli, MissingDatasetIsAOneLineError) {
+  const std::string dir = test::scratchDir();
+  const Result result = runCli("-q run --config " + kConfig + " --dataset " + dir + "/absent --out " + dir + "/run");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+  EXPECT_NE(result.output.find("dataset folder not found"), std::string::npos) << result.output;
+}
+
+TEST(Cli, CorruptImuRowIsAOneLineErrorNamingFileAndLine) {
+  const std::string dir = test::scratchDir();
+  test::SyntheticDatasetOptions options;
+  options.duration_s = 1.0;
+  test::writeSyntheticDataset(dir + "/data", options);
+  {
+    std::ofstream imu(dir + "/data/imu0/data.csv", std::ios::app);
+    imu << "999999999999999,1,2\n";
+  }
+  const Result result = runCli("-q run --config " + kConfig + " --dataset " + dir + "/data --out " + dir + "/run");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+  EXPECT_NE(result.output.find("imu0/data.csv, line"), std::string::npos) << result.output;
+}
+
+TEST(Cli, RunWritesTheRunFolder) {
+  const std::string dir = test::scratchDir();
+  test::SyntheticDatasetOptions options;
+  options.duration_s = 6.0;
+  test::writeSyntheticDataset(dir + "/data", options);
+  const Result result = runCli("-q run --config " + kConfig + " --dataset " + dir + "/data --out " + dir + "/run");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  for (const char* file : {"trajectory.tum", "run.json", "config.yaml"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/run/" + file)) << file;
+  }
+}
+
+}  // namespace
+}  // namespace mvp

@@ -12,7 +12,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths relative to the source tree in the cache key, so a fresh clone elsewhere (CI) reuses the cache.
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
 endif()
 
 option(MVP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
@@ -32,17 +33,21 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(opengv REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
+# libzip through pkg-config: Debian's CMake package for it needs the zipcmp tools installed.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
 include(cmake/mvp_library.cmake)
 
 # One library per top-level folder; dependencies point one way (see docs/architecture.md).
-mvp_add_library(core    DEPENDS Eigen3::Eigen Ceres::ceres ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
+mvp_add_library(core    DEPENDS Eigen3::Eigen Ceres::ceres ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
+                        SQLite::SQLite3 PkgConfig::LIBZIP)
 mvp_add_library(factors DEPENDS mvp_core)
 mvp_add_library(backend DEPENDS mvp_factors)
 mvp_add_library(frontend DEPENDS mvp_backend opengv)
@@ -59,4 +64,8 @@ if(MVP_BUILD_TESTS)
 endif()
 if(MVP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+option(MVP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(MVP_FUZZ)
+  add_subdirectory(fuzz)
 endif()

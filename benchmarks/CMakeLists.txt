@@ -6,3 +6,7 @@ if(bench_sources)
   mvp_link_all(mvp_bench)
   target_link_libraries(mvp_bench PRIVATE benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# Peak memory of bag conversion (a program of its own: it forks and measures the child).
+add_executable(bag_convert_memory bag_convert_memory.cpp)
+mvp_link_all(bag_convert_memory)

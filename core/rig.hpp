@@ -21,6 +21,9 @@ struct RigCamera {
   // 255 = valid pixel, 0 = masked, same size as the image; empty when the whole image is valid.
   // (The Hilti files store the opposite convention; the loader converts.)
   cv::Mat valid_mask;
+  // The run rotates this camera's images by 180 degrees on load (sensors mounted upside down) and the
+  // calibration above already describes the rotated images (see rotateCamera180).
+  bool rotate_180 = false;
 };
 
 struct Rig {
@@ -31,6 +34,10 @@ struct Rig {
 
   const RigCamera& camera(std::size_t index) const;
 };
+
+// The same camera for images rotated by 180 degrees: principal point mirrored, the camera frame turned
+// half a revolution about its optical axis, the mask rotated. Kannala-Brandt and pinhole-radtan only.
+void rotateCamera180(RigCamera* camera);
 
 // Kalibr (OpenVINS layout, as the Hilti files): `imucam_path` is kalibr_imucam_chain.yaml, `imu_path`
 // kalibr_imu_chain.yaml. Masks named mask_cam<i>.png beside the imucam file are loaded when present

@@ -114,9 +114,8 @@ class ImuDeadReckoning : public Module {
       anchor_t_imu_ = frame.t_imu;
       anchor_t_set_ = true;
     }
-    if (anchored_ && frame.t_imu >= previous_.t && frame.t_imu <= last_.t) {
-      emitPose(frame, propagate(previous_state_, previous_, interpolateImu(previous_, last_, frame.t_imu), bias_, gravity_),
-               out);
+    if (anchored_ && frame.t_imu <= history_.back().sample.t) {
+      emitFromHistory(frame, out);
       return;
     }
     pending_.push_back(frame);
@@ -124,19 +123,12 @@ class ImuDeadReckoning : public Module {
 
   void onImu(const ImuSample& sample, Emitter& out) {
     if (anchored_) {
-      previous_ = last_;
-      previous_state_ = last_state_;
-      last_state_ = propagate(last_state_, last_, sample, bias_, gravity_);
-      last_ = sample;
-      while (!pending_.empty() && pending_.front().t_imu <= last_.t) {
-        const Frame frame = pending_.front();
+      const Step& last = history_.back();
+      history_.push_back({sample, propagate(last.state, last.sample, sample, bias_, gravity_)});
+      while (history_.front().sample.t < sample.t - kHistoryS) history_.pop_front();
+      while (!pending_.empty() && pending_.front().t_imu <= sample.t) {
+        emitFromHistory(pending_.front(), out);
         pending_.pop_front();
-        if (frame.t_imu < previous_.t) {
-          ++dropped_frames_;  // older than the integrated span: cannot happen with an ordered source
-          continue;
-        }
-        emitPose(frame, propagate(previous_state_, previous_, interpolateImu(previous_, last_, frame.t_imu), bias_, gravity_),
-                 out);
       }
       return;
     }
@@ -200,24 +192,35 @@ class ImuDeadReckoning : public Module {
     // Forwards through the rest of the buffer, then streaming.
     state = anchored;
     at = at_anchor;
-    previous_ = at;
-    previous_state_ = state;
+    history_.push_back({at, state});
     for (std::size_t i = k + 1; i < buffer_.size(); ++i) {
       while (!after.empty() && after.front().t_imu <= buffer_[i].t) {
         emitPose(after.front(), propagate(state, at, interpolateImu(at, buffer_[i], after.front().t_imu), bias_, gravity_), out);
         after.pop_front();
       }
-      previous_ = at;
-      previous_state_ = state;
       state = propagate(state, at, buffer_[i], bias_, gravity_);
       at = buffer_[i];
+      history_.push_back({at, state});
     }
-    last_ = at;
-    last_state_ = state;
     pending_ = std::move(after);
     buffer_.clear();
     buffer_.shrink_to_fit();
     anchored_ = true;
+  }
+
+  // Frames may arrive after later IMU samples (a bag is in recording order, and images are received
+  // late): the pose comes from the integrated interval that holds the frame's time.
+  void emitFromHistory(const Frame& frame, Emitter& out) {
+    if (frame.t_imu < history_.front().sample.t) {
+      ++dropped_frames_;
+      return;
+    }
+    std::size_t i = history_.size() - 1;
+    while (i > 0 && history_[i - 1].sample.t > frame.t_imu) --i;
+    const Step& from = history_[i > 0 ? i - 1 : 0];
+    const Step& to = history_[i];
+    emitPose(frame, propagate(from.state, from.sample, interpolateImu(from.sample, to.sample, frame.t_imu), bias_, gravity_),
+             out);
   }
 
   void emitPose(const Frame& frame, const NavState& state, Emitter& out) {
@@ -246,8 +249,12 @@ class ImuDeadReckoning : public Module {
   bool anchored_ = false;
   std::vector<ImuSample> buffer_;
   std::deque<Frame> pending_;
-  ImuSample previous_, last_;
-  NavState previous_state_, last_state_;
+  struct Step {
+    ImuSample sample;
+    NavState state;  // at sample.t
+  };
+  static constexpr double kHistoryS = 2.0;  // how late a frame may arrive behind the IMU
+  std::deque<Step> history_;
   std::size_t poses_ = 0;
   std::size_t dropped_frames_ = 0;
 };

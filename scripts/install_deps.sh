@@ -10,7 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libdxflib-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsqlite3-dev libzstd-dev liblz4-dev
+  libsqlite3-dev libzstd-dev liblz4-dev libzip-dev
   python3
 )
 

@@ -9,3 +9,14 @@ mkdir -p benchmarks/results
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 python3 scripts/benchmark_table.py benchmarks/results/micro.json > benchmarks/results/micro.md
 cat benchmarks/results/micro.md
+
+# Bag conversion memory on a 1 GiB synthetic bag (written to the build folder and removed afterwards).
+"$BUILD_DIR/bin/bag_convert_memory" "$BUILD_DIR" 1024 benchmarks/results/bag_convert_memory.json
+python3 - <<'PY' > benchmarks/results/bag_convert_memory.md
+import json
+r = json.load(open("benchmarks/results/bag_convert_memory.json"))
+print("| bag size | convert time | convert peak RSS |")
+print("|---:|---:|---:|")
+print(f"| {r['bag_size_mib']:.0f} MiB | {r['convert_seconds']:.1f} s | {r['convert_peak_rss_mib']:.1f} MiB |")
+PY
+cat benchmarks/results/bag_convert_memory.md

@@ -74,12 +74,16 @@ nlohmann::json runPipeline(const RunOptions& options) {
   const std::string calibration = rig_config.get<std::string>("calibration", "");
   const std::string imu_file = rig_config.get<std::string>("imu", "");
   const std::string mask_dir = rig_config.get<std::string>("masks", "");
+  const bool rotate_180 = rig_config.get<bool>("rotate_180", false);
   PipelineGraph graph(root);
   config.rejectUnusedKeys();
 
   // 2. Inputs.
   if (!fs::is_directory(options.dataset_dir)) throw Error(options.dataset_dir, "", "dataset folder not found");
-  const Rig rig = resolveRig(options.dataset_dir, calibration, imu_file, mask_dir);
+  Rig rig = resolveRig(options.dataset_dir, calibration, imu_file, mask_dir);
+  if (rotate_180) {
+    for (RigCamera& camera : rig.cameras) rotateCamera180(&camera);
+  }
   RunContext context;
   context.dataset_dir = options.dataset_dir;
   context.output_dir = options.output_dir;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "tests/support/shared_data.hpp"
@@ -51,11 +52,23 @@ TEST(Cli, ListPrintsTheRegisteredModules) {
   }
 }
 
-TEST(Cli, PendingSubcommandSaysSoAndFails) {
-  const Result result = runCli("simulate --scenario x --out /tmp/nowhere");
-  EXPECT_NE(result.exit_code, 0);
-  EXPECT_NE(result.output.find("not available yet"), std::string::npos) << result.output;
-  EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+// Every subcommand whose capability has not landed says so on one line and exits non-zero.
+TEST(Cli, PendingSubcommandsSaySoAndFail) {
+  const std::string help = runCli("--help").output;
+  std::istringstream lines(help);
+  int pending = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("[not available yet]") == std::string::npos) continue;
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    const Result result = runCli(name + " --anything x");
+    EXPECT_EQ(result.exit_code, 2) << name;
+    EXPECT_NE(result.output.find("is not available yet"), std::string::npos) << result.output;
+    EXPECT_EQ(lineCount(result.output), 1u) << result.output;
+    ++pending;
+  }
+  if (pending == 0) GTEST_SKIP() << "every subcommand of the contract is implemented";
 }
 
 // Bad configurations fail on one line naming the key, before the dataset is looked at: the dataset path

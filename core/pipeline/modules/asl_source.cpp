@@ -39,6 +39,11 @@ class AslSource : public SourceModule {
       }
     }
     buildSchedule(context.rig);
+    for (int camera : cameras_) {
+      const bool rotate = context.rig && static_cast<std::size_t>(camera) < context.rig->cameras.size() &&
+                          context.rig->cameras[camera].rotate_180;
+      if (rotate) rotated_cameras_.push_back(camera);
+    }
   }
 
   bool produce(Emitter& out) override {
@@ -121,6 +126,9 @@ class AslSource : public SourceModule {
     if (decode_images_) {
       try {
         message->image = dataset_->loadImage(static_cast<std::size_t>(event.camera), event.index);
+        if (std::find(rotated_cameras_.begin(), rotated_cameras_.end(), event.camera) != rotated_cameras_.end()) {
+          cv::rotate(message->image, message->image, cv::ROTATE_180);
+        }
       } catch (const Error& e) {
         // One corrupt frame should not end a long run: it is logged and skipped (docs/datasets.md).
         spdlog::warn("skipping image: {}", e.what());
@@ -133,6 +141,7 @@ class AslSource : public SourceModule {
   }
 
   std::vector<int> cameras_;
+  std::vector<int> rotated_cameras_;  // the rig's rotate_180 cameras
   bool decode_images_ = true;
   double start_offset_s_ = 0.0;
   double duration_s_ = 0.0;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the micro-benchmarks and records them: benchmarks/results/micro.json (Google Benchmark's JSON)
-# and benchmarks/results/micro.md (a short table).
+# and benchmarks/results/micro.md (a short table), plus the factor subset with the analytic-vs-autodiff
+# speed-ups in benchmarks/results/factors.json and factors.md.
 set -euo pipefail
 BUILD_DIR=${1:-build}
 cd "$(dirname "$0")/.."
@@ -8,7 +9,10 @@ mkdir -p benchmarks/results
 "$BUILD_DIR/bin/mvp_bench" --benchmark_out=benchmarks/results/micro.json --benchmark_out_format=json \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 python3 scripts/benchmark_table.py benchmarks/results/micro.json > benchmarks/results/micro.md
+python3 scripts/factor_benchmarks.py benchmarks/results/micro.json benchmarks/results/factors.json \
+  benchmarks/results/factors.md
 cat benchmarks/results/micro.md
+cat benchmarks/results/factors.md
 
 # Bag conversion memory on a 1 GiB synthetic bag (written to the build folder and removed afterwards).
 "$BUILD_DIR/bin/bag_convert_memory" "$BUILD_DIR" 1024 benchmarks/results/bag_convert_memory.json

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "core/pipeline/module.hpp"
+#include "factors/factor.hpp"
 #include "tools/commands.hpp"
 
 namespace mvp::tools {
@@ -11,6 +12,8 @@ Command addListCommand(CLI::App& app) {
   return {command, [] {
             std::printf("modules:\n");
             for (const auto& name : ModuleRegistry::instance().list()) std::printf("  %s\n", name.c_str());
+            std::printf("factors:\n");
+            for (const auto& name : FactorRegistry::instance().list()) std::printf("  %s\n", name.c_str());
             return 0;
           }};
 }

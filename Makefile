@@ -34,5 +34,16 @@ bench: build
 demo: build
 	bash scripts/demo.sh $(BUILD_DIR)
 
+# libFuzzer runs of the DXF loader and the plan sidecar YAML, FUZZ_SECONDS each, in their own clang build.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 30
+.PHONY: fuzz
+fuzz:
+	bash scripts/install_deps.sh --fuzz
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMVP_FUZZ=ON \
+	  -DMVP_BUILD_TESTS=OFF -DMVP_BUILD_BENCHMARKS=OFF
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzz_dxf_loader fuzz_plan_sidecar
+	bash fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 clean:
 	rm -rf $(BUILD_DIR) $(ASAN_DIR)

@@ -14,6 +14,11 @@ PACKAGES=(
   python3
 )
 
+# `--fuzz` adds what `make fuzz` needs (clang with the libFuzzer runtime).
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang-14 libclang-rt-14-dev)
+fi
+
 missing=()
 for pkg in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then

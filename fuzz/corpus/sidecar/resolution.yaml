@@ -1,0 +1,1 @@
+resolution: 0.05

@@ -1,0 +1,2 @@
+origin: [0, 0]
+bogus: 1

@@ -1,0 +1,103 @@
+#include "eval/batch/batch_runner.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/io/json_file.hpp"
+#include "eval/run_evaluation.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mvp::eval {
+namespace {
+
+// One lock per dataset folder, so two jobs of one dataset render it once.
+class DatasetLocks {
+ public:
+  std::mutex& of(const std::string& key) {
+    const std::lock_guard<std::mutex> guard(mutex_);
+    std::unique_ptr<std::mutex>& lock = locks_[key];
+    if (!lock) lock = std::make_unique<std::mutex>();
+    return *lock;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::unique_ptr<std::mutex>> locks_;
+};
+
+// Renders into a temporary folder and renames it into place when done: an interrupted render leaves only
+// the temporary, which the next attempt clears.
+void ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
+  if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return;
+  const fs::path partial = dataset_dir + ".partial";
+  fs::remove_all(partial);
+  fs::remove_all(dataset_dir);  // a folder without the marker is an unfinished render
+  fs::create_directories(partial);
+  render(job.scenario, job.seed, partial.string());
+  std::ofstream(partial / kDatasetCompleteMarker) << job.scenario << " seed " << job.seed << "\n";
+  fs::rename(partial, dataset_dir);
+}
+
+void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, DatasetLocks& locks) {
+  const fs::path report_path = fs::path(result.run_dir) / "report.json";
+  if (fs::exists(report_path)) {
+    result.report = readJsonFile(report_path.string());
+    result.reused = true;
+    return;
+  }
+  {
+    const std::lock_guard<std::mutex> guard(locks.of(result.dataset_dir));
+    ensureDataset(result.job, result.dataset_dir, render);
+  }
+  fs::remove_all(result.run_dir);  // leftovers of an interrupted run
+  fs::create_directories(result.run_dir);
+  run(result.job.config, result.dataset_dir, result.run_dir);
+  EvaluationRequest request;
+  request.dataset_dir = result.dataset_dir;
+  request.run_dir = result.run_dir;
+  nlohmann::json report = reportJson(evaluateRun(request));
+  report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed}};
+  writeJsonFile(report_path.string(), report);  // last: its presence means the job is finished
+  result.report = std::move(report);
+}
+
+}  // namespace
+
+std::vector<BatchResult> runBatch(const std::vector<BatchJob>& jobs, const RenderDataset& render,
+                                  const RunConfig& run, const BatchOptions& options) {
+  if (options.out_dir.empty()) throw Error("batch", "", "no output folder");
+  if (options.cache_dir.empty()) throw Error("batch", "", "no dataset cache folder");
+  std::vector<BatchResult> results(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    results[i].job = jobs[i];
+    results[i].dataset_dir = (fs::path(options.cache_dir) / datasetKey(jobs[i])).string();
+    results[i].run_dir = (fs::path(options.out_dir) / "runs" / runKey(jobs[i])).string();
+  }
+  DatasetLocks locks;
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < results.size(); i = next++) {
+      try {
+        runJob(results[i], render, run, locks);
+      } catch (const std::exception& e) {  // mvp::Error, or a filesystem error of the cache
+        results[i].error = e.what();
+        results[i].report = nullptr;
+      }
+    }
+  };
+  const std::size_t count = std::max<std::size_t>(1, std::min(options.workers, jobs.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < count; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& thread : threads) thread.join();
+  return results;
+}
+
+}  // namespace mvp::eval

@@ -1,0 +1,82 @@
+#include "eval/report_json.hpp"
+
+#include <numbers>
+
+#include "core/geometry/pose4dof.hpp"
+#include "eval/hilti_score.hpp"
+
+namespace mvp::eval {
+namespace {
+
+using nlohmann::json;
+
+json statisticsJson(const ErrorStatistics& stats, const char* unit) {
+  const std::string suffix = std::string("_") + unit;
+  return {{"count", stats.count},
+          {"rmse" + suffix, stats.rmse},
+          {"mean" + suffix, stats.mean},
+          {"median" + suffix, stats.median},
+          {"max" + suffix, stats.max}};
+}
+
+json countsJson(const Counts& counts) {
+  return {{"precision", counts.precision()}, {"recall", counts.recall()}, {"f1", counts.f1()},
+          {"tp", counts.tp},                 {"fp", counts.fp},           {"fn", counts.fn}};
+}
+
+std::size_t countStatus(const WallEvaluation& evaluation, DetectionStatus status) {
+  std::size_t count = 0;
+  for (const DetectionOutcome& outcome : evaluation.detections) count += outcome.detection == status ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
+json trajectoryReportJson(const TrajectoryEvaluation& e) {
+  const SE3& alignment = e.T_reference_estimate;
+  const Eigen::Quaterniond& q = alignment.quaternion();
+  const std::string rpe_prefix = "rpe_" + std::to_string(static_cast<int>(e.rpe.delta_m)) + "m";
+  json report;
+  report["coverage"] = e.coverage;
+  report["ape_2d_rmse_m"] = e.ape_2d.rmse;
+  report["ape_3d_rmse_m"] = e.ape_3d.rmse;
+  report["score_localization"] = e.score_localization;
+  report["score_slam"] = e.score_slam;
+  // null, not 0, when the reference never travels that far: no drift measured is not zero drift.
+  const bool has_rpe = e.rpe.translation_m.count > 0;
+  report[rpe_prefix + "_trans_rmse_m"] = has_rpe ? json(e.rpe.translation_m.rmse) : json(nullptr);
+  report[rpe_prefix + "_rot_rmse_deg"] = has_rpe ? json(e.rpe.rotation_deg.rmse) : json(nullptr);
+  report["poses"] = {{"reference", e.reference_poses},
+                     {"evaluated", e.evaluated_poses},
+                     {"matched", e.matched_poses},
+                     {"first_reference_t", e.t_first_reference},
+                     {"first_evaluated_t", e.t_first_evaluated}};
+  report["ape_2d"] = statisticsJson(e.ape_2d, "m");
+  report["ape_3d"] = statisticsJson(e.ape_3d, "m");
+  report["rpe"] = {{"delta_m", e.rpe.delta_m},
+                   {"translation", statisticsJson(e.rpe.translation_m, "m")},
+                   {"rotation", statisticsJson(e.rpe.rotation_deg, "deg")}};
+  report["slam_alignment"] = {
+      {"translation", {alignment.translation().x(), alignment.translation().y(), alignment.translation().z()}},
+      {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}},
+      {"yaw_deg", yawOf(q) * 180.0 / std::numbers::pi}};
+  report["rules"] = {{"match_tolerance_s", e.rules.match_tolerance_s},
+                     {"skipped_head_s", e.rules.skip_s},
+                     {"min_coverage", kMinimumCoverage},
+                     {"score_decay_per_m", kScoreDecayPerMetre}};
+  return report;
+}
+
+json wallReportJson(const WallEvaluation& e) {
+  json detection = countsJson(e.detection);
+  detection["ground_truth_walls"] = e.ground_truth_walls;
+  detection["reference_walls"] = e.reference_walls;
+  detection["map_support_checked"] = e.map_support_checked;
+  detection["detections"] = e.detections.size();
+  detection["duplicates"] = countStatus(e, DetectionStatus::kDuplicate);
+  detection["ignored"] = countStatus(e, DetectionStatus::kIgnored);
+  detection["tentative"] = countStatus(e, DetectionStatus::kTentative);
+  return {{"wall_detection", detection}, {"wall_matching", countsJson(e.matching)}};
+}
+
+}  // namespace mvp::eval

@@ -1,0 +1,77 @@
+#pragma once
+// Wall detection and wall-to-plan matching against the as-built walls (walls_gt.json), by the paper's
+// protocol (docs/evaluation.md):
+//  - reference set: ground-truth walls that are visible, not columns, and supported by the run's map
+//    (at least 20 map points within 0.1 m, horizontally, of the wall segment);
+//  - detections: the run's confirmed walls (tentative ones are not detections);
+//  - a detection lies on a ground-truth wall when their lines are within 10 degrees, its mean distance to
+//    the wall's line is within 0.3 m, and at least 50 % of it projects onto the wall;
+//  - detection TP: it lies on a reference wall; the best-fitting detection of each wall counts, the
+//    others of that wall are duplicates (neither TP nor FP). FP: it lies on no ground-truth wall, or only
+//    on columns. A detection on a ground-truth wall outside the reference set (not visible or not
+//    supported) is ignored. FN: a reference wall with no detection;
+//  - matching, over the TP detections and the FP ones: correct when the matched plan face coincides with
+//    the wall's plan face (geometry, never ids), wrong when it does not (or the wall has no plan face, or
+//    the detection is an FP), missed when a TP detection of a wall with a plan face has no match.
+//    Precision = correct / (correct + wrong), recall = correct / (correct + missed).
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "eval/wall_file.hpp"
+
+namespace mvp::eval {
+
+struct WallRules {
+  std::size_t min_support_points = 20;
+  double support_distance_m = 0.1;
+  double max_angle_deg = 10.0;
+  double max_mean_distance_m = 0.3;
+  double min_overlap_fraction = 0.5;  // of the detection's length
+  // Two plan faces coincide when they are parallel, on the same line and side and overlap this much
+  // (of the shorter): generous enough for faces split or re-fitted differently by plan processing.
+  double face_max_angle_deg = 5.0;
+  double face_max_distance_m = 0.05;
+  double face_min_overlap_fraction = 0.5;
+};
+
+struct Counts {
+  std::size_t tp = 0;
+  std::size_t fp = 0;
+  std::size_t fn = 0;
+  // 0 when the denominator is 0.
+  double precision() const;
+  double recall() const;
+  double f1() const;
+};
+
+enum class DetectionStatus { kTruePositive, kDuplicate, kFalsePositive, kIgnored, kTentative };
+enum class MatchStatus { kNotJudged, kCorrect, kWrong, kMissed, kRightlyUnmatched };
+
+struct DetectionOutcome {
+  DetectionStatus detection = DetectionStatus::kTentative;
+  MatchStatus match = MatchStatus::kNotJudged;
+  std::optional<std::size_t> ground_truth;  // index of the ground-truth wall it lies on
+};
+
+struct WallEvaluation {
+  std::size_t ground_truth_walls = 0;
+  std::size_t reference_walls = 0;
+  bool map_support_checked = false;  // false when the run has no map: visible walls are then all kept
+  Counts detection;
+  Counts matching;
+  std::vector<bool> in_reference;            // per ground-truth wall
+  std::vector<DetectionOutcome> detections;  // per detected wall, in file order
+};
+
+// `map_points` empty with `map_available` false skips the support filter (reported as such).
+WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::vector<Wall>& detected,
+                             const std::vector<Eigen::Vector3d>& map_points, bool map_available,
+                             const WallRules& rules = {});
+
+// True when `detection` lies on `wall` by the rules above.
+bool liesOn(const WallFace& detection, const WallFace& wall, const WallRules& rules);
+// True when two plan faces coincide by the rules above.
+bool facesCoincide(const WallFace& a, const WallFace& b, const WallRules& rules);
+
+}  // namespace mvp::eval

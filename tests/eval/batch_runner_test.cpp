@@ -1,0 +1,122 @@
+// The batch runner end to end with a fake renderer (the synthetic test dataset) and a fake pipeline (the
+// ground truth plus an offset that depends on the configuration): two scenarios x two configs x two seeds.
+#include "eval/batch/batch_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/io/json_file.hpp"
+#include "core/io/tum.hpp"
+#include "eval/batch/batch_tables.hpp"
+#include "tests/support/shared_data.hpp"
+#include "tests/support/synthetic_dataset.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mvp::eval {
+namespace {
+
+struct Fakes {
+  std::atomic<int> renders{0};
+  std::atomic<int> runs{0};
+
+  RenderDataset renderer() {
+    return [this](const std::string& scenario, std::uint64_t seed, const std::string& dir) {
+      ++renders;
+      mvp::test::SyntheticDatasetOptions options;
+      options.duration_s = scenario == "long" ? 12.0 : 8.0;
+      options.t0 = 100.0 + static_cast<double>(seed);
+      options.imu_rate_hz = 100.0;
+      mvp::test::writeSyntheticDataset(dir, options);
+    };
+  }
+  // "offset_<cm>.yaml" shifts the ground truth by that many centimetres in x; "broken.yaml" fails.
+  RunConfig runner() {
+    return [this](const std::string& config, const std::string& dataset_dir, const std::string& run_dir) {
+      ++runs;
+      if (config == "broken.yaml") throw Error(config, "", "this configuration always fails");
+      const double offset_m = std::stod(config.substr(config.find('_') + 1)) / 100.0;
+      std::vector<StampedPose> poses = readTum(dataset_dir + "/groundtruth.tum");
+      for (StampedPose& pose : poses) pose.pose.translation().x() += offset_m;
+      writeTum(run_dir + "/trajectory.tum", poses);
+    };
+  }
+};
+
+TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const auto jobs = expandSuite({"short", "long"}, {"offset_10.yaml", "offset_50.yaml"}, {1, 2});
+  ASSERT_EQ(jobs.size(), 8u);
+  Fakes fakes;
+  const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  EXPECT_EQ(fakes.renders.load(), 4);  // one per scenario x seed, shared by both configs
+  EXPECT_EQ(fakes.runs.load(), 8);
+  for (const BatchResult& result : results) {
+    ASSERT_TRUE(result.error.empty()) << result.error;
+    EXPECT_FALSE(result.reused);
+    const double expected = result.job.config == "offset_10.yaml" ? 0.1 : 0.5;
+    EXPECT_NEAR(result.report["ape_2d_rmse_m"].get<double>(), expected, 1e-9);
+    EXPECT_TRUE(fs::exists(result.run_dir + "/report.json"));
+  }
+  EXPECT_TRUE(fs::exists(root + "/cache/short-seed1/.complete"));
+
+  // Interrupted: two runs were killed before writing report.json (short/seed2/offset_50 and
+  // long/seed2/offset_50), and the render of long-seed2 never finished.
+  ASSERT_EQ(runKey(results[3].job), "short/offset_50/seed2");
+  ASSERT_EQ(runKey(results[7].job), "long/offset_50/seed2");
+  fs::remove(results[3].run_dir + "/report.json");
+  fs::remove(results[7].run_dir + "/report.json");
+  fs::remove_all(root + "/cache/long-seed2");
+  fs::create_directories(root + "/cache/long-seed2.partial");
+  Fakes again;
+  const auto resumed = runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.renders.load(), 1);  // long-seed2 only
+  EXPECT_EQ(again.runs.load(), 2);     // the two runs without report.json
+  int reused = 0;
+  for (const BatchResult& r : resumed) reused += r.reused ? 1 : 0;
+  EXPECT_EQ(reused, 6);
+
+  writeBatchTables(resumed, options.out_dir);
+  const nlohmann::json tables = readJsonFile(options.out_dir + "/tables.json");
+  ASSERT_EQ(tables["runs"].size(), 8u);
+  ASSERT_EQ(tables["means"].size(), 2u);
+  EXPECT_EQ(tables["means"][0]["config"], "offset_10.yaml");
+  EXPECT_EQ(tables["means"][0]["runs"], 4);
+  EXPECT_NEAR(tables["means"][1]["APE 2D [m]"].get<double>(), 0.5, 1e-9);
+  EXPECT_TRUE(tables["means"][0]["wall det. F1"].is_null());  // no walls_gt.json in these datasets
+  const std::string markdown = batchTablesMarkdown(tables);
+  EXPECT_NE(markdown.find("| short | offset_50.yaml | 2 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| offset_50.yaml | 4 |"), std::string::npos) << markdown;
+  EXPECT_TRUE(fs::exists(options.out_dir + "/tables.md"));
+}
+
+TEST(BatchRunner, AFailingJobIsReportedAndRetriedLater) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const auto jobs = expandSuite({"short"}, {"offset_20.yaml", "broken.yaml"}, {7});
+  Fakes fakes;
+  const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  EXPECT_TRUE(results[0].error.empty());
+  EXPECT_NE(results[1].error.find("always fails"), std::string::npos);
+  EXPECT_TRUE(results[1].report.is_null());
+  EXPECT_FALSE(fs::exists(results[1].run_dir + "/report.json"));
+  Fakes again;
+  runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.runs.load(), 1);  // only the failed one
+  const nlohmann::json tables = batchTablesJson(results);
+  EXPECT_EQ(tables["means"][1]["runs"], 0);
+  EXPECT_TRUE(tables["means"][1]["coverage"].is_null());
+}
+
+TEST(BatchJob, KeysAreFileNameSafe) {
+  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3};
+  EXPECT_EQ(datasetKey(job), "two_rooms-seed3");
+  EXPECT_EQ(runKey(job), "two_rooms/no_plan/seed3");
+}
+
+}  // namespace
+}  // namespace mvp::eval

@@ -1,0 +1,38 @@
+#include "eval/report_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/eval/test_trajectories.hpp"
+
+namespace mvp::eval {
+namespace {
+
+TEST(ReportJson, ContractKeysAndRpeNullOnAShortPath) {
+  const auto gt = test::loopTrajectory(1000.0, 60.0, 30.0);  // about 48 m of path
+  const nlohmann::json report = trajectoryReportJson(evaluateTrajectory(gt, gt, {}, "gt", "est"));
+  for (const char* key : {"coverage", "ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam"}) {
+    EXPECT_TRUE(report[key].is_number()) << key;
+  }
+  EXPECT_NEAR(report["rpe_10m_trans_rmse_m"].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(report["rules"]["match_tolerance_s"], 0.05);
+  EXPECT_EQ(report["poses"]["evaluated"], 1801 - 150);
+
+  TrajectoryRules long_delta;
+  long_delta.rpe_delta_m = 1000.0;  // farther than the run goes
+  const nlohmann::json short_path = trajectoryReportJson(evaluateTrajectory(gt, gt, long_delta, "gt", "est"));
+  EXPECT_TRUE(short_path["rpe_1000m_trans_rmse_m"].is_null());
+}
+
+TEST(ReportJson, WallCountsAndRatios) {
+  WallEvaluation walls;
+  walls.detection = {3, 1, 2};
+  walls.matching = {2, 0, 1};
+  const nlohmann::json report = wallReportJson(walls);
+  EXPECT_EQ(report["wall_detection"]["tp"], 3);
+  EXPECT_DOUBLE_EQ(report["wall_detection"]["precision"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(report["wall_detection"]["recall"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(report["wall_matching"]["recall"].get<double>(), 2.0 / 3.0);
+}
+
+}  // namespace
+}  // namespace mvp::eval

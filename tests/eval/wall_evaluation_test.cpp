@@ -1,0 +1,125 @@
+// The wall protocol on a small constructed scene with a known answer for every rule.
+#include "eval/wall_evaluation.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/eval/wall_test_support.hpp"
+
+namespace mvp::eval {
+namespace {
+
+using test::detectedWall;
+using test::face;
+using test::groundTruthWall;
+using test::pointsOn;
+
+// Ground truth: A, B, C, D visible interior walls, E invisible, F a column, G visible but unsupported.
+struct Scene {
+  WallFace a = face({0, 0}, {10, 0}, {0, 1});
+  WallFace b = face({0, 5}, {0, 15}, {1, 0});
+  WallFace c = face({20, 0}, {20, 8}, {-1, 0});
+  WallFace d = face({30, 0}, {40, 0}, {0, 1});
+  WallFace e = face({0, 30}, {10, 30}, {0, -1});
+  WallFace f = face({50, 50}, {50.4, 50}, {0, -1}, "column");
+  WallFace g = face({60, 0}, {70, 0}, {0, 1});
+  std::vector<Wall> ground_truth{groundTruthWall(a), groundTruthWall(b), groundTruthWall(c), groundTruthWall(d),
+                                 groundTruthWall(e, false), groundTruthWall(f), groundTruthWall(g)};
+  std::vector<Eigen::Vector3d> map;
+
+  Scene() {
+    for (const WallFace* w : {&a, &b, &c, &d, &e, &f}) {
+      const auto points = pointsOn(*w, 30);
+      map.insert(map.end(), points.begin(), points.end());
+    }
+    const auto few = pointsOn(g, 19);  // one short of the support threshold
+    map.insert(map.end(), few.begin(), few.end());
+  }
+};
+
+TEST(WallEvaluation, ReferenceSetIsVisibleSupportedNonColumnWalls) {
+  const Scene s;
+  const WallEvaluation e = evaluateWalls(s.ground_truth, {}, s.map, true);
+  EXPECT_EQ(e.reference_walls, 4u);  // A, B, C, D
+  EXPECT_EQ(e.in_reference, (std::vector<bool>{true, true, true, true, false, false, false}));
+  EXPECT_EQ(e.detection.fn, 4u);
+  EXPECT_EQ(e.detection.recall(), 0.0);
+  // Without a map the support test is skipped: G joins.
+  EXPECT_EQ(evaluateWalls(s.ground_truth, {}, {}, false).reference_walls, 5u);
+}
+
+TEST(WallEvaluation, DetectionAndMatchingCounts) {
+  const Scene s;
+  // Plan faces as plan processing might give them: renumbered and A's face split differently.
+  const WallFace a_plan_part = face({0, 0}, {6, 0}, {0, 1});
+  std::vector<Wall> detected{
+      detectedWall(face({1, 0.1}, {9, 0.15}, {0, 1}), a_plan_part),      // 0: on A, correct match
+      detectedWall(face({2, 0.2}, {5, 0.2}, {0, 1}), s.a),               // 1: A again, farther: duplicate
+      detectedWall(face({0.2, 6}, {0.2, 14}, {1, 0}), s.c),              // 2: on B, wrong face: wrong match
+      detectedWall(face({20.1, 1}, {20.1, 7}, {-1, 0}), std::nullopt),   // 3: on C, no match: missed
+      detectedWall(face({100, 100}, {105, 100}, {0, 1}), s.d),           // 4: nowhere: FP, matched: wrong
+      detectedWall(face({100, 110}, {105, 110}, {0, 1}), std::nullopt),  // 5: nowhere: FP, unmatched
+      detectedWall(face({30, 0}, {40, 0}, {0, 1}), s.d, "tentative"),    // 6: tentative: not a detection
+      detectedWall(face({1, 30}, {9, 30}, {0, -1}), s.e),                // 7: on invisible E: ignored
+      detectedWall(face({50, 50.05}, {50.4, 50.05}, {0, -1}), std::nullopt),  // 8: on the column: FP
+  };
+  const WallEvaluation e = evaluateWalls(s.ground_truth, detected, s.map, true);
+  EXPECT_EQ(e.detection.tp, 3u);  // A, B, C
+  EXPECT_EQ(e.detection.fp, 3u);  // 4, 5, 8
+  EXPECT_EQ(e.detection.fn, 1u);  // D (only a tentative detection)
+  EXPECT_DOUBLE_EQ(e.detection.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(e.detection.recall(), 0.75);
+  EXPECT_NEAR(e.detection.f1(), 0.6, 1e-12);
+
+  EXPECT_EQ(e.detections[0].detection, DetectionStatus::kTruePositive);
+  EXPECT_EQ(e.detections[1].detection, DetectionStatus::kDuplicate);
+  EXPECT_EQ(e.detections[6].detection, DetectionStatus::kTentative);
+  EXPECT_EQ(e.detections[7].detection, DetectionStatus::kIgnored);
+  EXPECT_EQ(e.detections[8].detection, DetectionStatus::kFalsePositive);
+
+  EXPECT_EQ(e.detections[0].match, MatchStatus::kCorrect);
+  EXPECT_EQ(e.detections[2].match, MatchStatus::kWrong);
+  EXPECT_EQ(e.detections[3].match, MatchStatus::kMissed);
+  EXPECT_EQ(e.detections[4].match, MatchStatus::kWrong);
+  EXPECT_EQ(e.detections[5].match, MatchStatus::kRightlyUnmatched);
+  EXPECT_EQ(e.matching.tp, 1u);
+  EXPECT_EQ(e.matching.fp, 2u);
+  EXPECT_EQ(e.matching.fn, 1u);
+  EXPECT_NEAR(e.matching.precision(), 1.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(e.matching.recall(), 0.5);
+}
+
+TEST(WallEvaluation, TheBestFittingDetectionRepresentsTheWall) {
+  const Scene s;
+  // The closer detection carries the wall, so its (correct) match is the one judged.
+  const std::vector<Wall> detected{detectedWall(face({1, 0.25}, {9, 0.25}, {0, 1}), std::nullopt),
+                                   detectedWall(face({1, 0.02}, {9, 0.02}, {0, 1}), s.a)};
+  const WallEvaluation e = evaluateWalls(s.ground_truth, detected, s.map, true);
+  EXPECT_EQ(e.detections[0].detection, DetectionStatus::kDuplicate);
+  EXPECT_EQ(e.detections[1].detection, DetectionStatus::kTruePositive);
+  EXPECT_EQ(e.matching.tp, 1u);
+  EXPECT_EQ(e.matching.fn, 0u);
+}
+
+TEST(WallEvaluation, LiesOnThresholds) {
+  const WallFace wall = face({0, 0}, {10, 0}, {0, 1});
+  const WallRules rules;
+  EXPECT_TRUE(liesOn(face({0, 0.29}, {10, 0.29}, {0, 1}), wall, rules));
+  EXPECT_FALSE(liesOn(face({0, 0.31}, {10, 0.31}, {0, 1}), wall, rules));            // too far
+  EXPECT_FALSE(liesOn(face({0, 0}, {1, std::tan(0.19)}, {0, 1}), wall, rules));  // 10.9 degrees
+  EXPECT_TRUE(liesOn(face({0, 0}, {1, std::tan(0.17)}, {0, 1}), wall, rules));   // 9.7 degrees
+  EXPECT_TRUE(liesOn(face({6, 0}, {14, 0}, {0, 1}), wall, rules));    // half of it on the wall
+  EXPECT_FALSE(liesOn(face({7, 0}, {15, 0}, {0, 1}), wall, rules));   // 3/8 on the wall
+  EXPECT_TRUE(liesOn(face({0, 0.1}, {10, 0.1}, {0, -1}), wall, rules));  // the other face: same wall
+}
+
+TEST(WallEvaluation, FacesCoincideByGeometryAndSide) {
+  const WallFace f = face({0, 0}, {10, 0}, {0, 1});
+  const WallRules rules;
+  EXPECT_TRUE(facesCoincide(f, face({10, 0}, {3, 0.01}, {0, 1}), rules));   // reversed, re-split
+  EXPECT_FALSE(facesCoincide(f, face({0, 0}, {10, 0}, {0, -1}), rules));    // the opposite side
+  EXPECT_FALSE(facesCoincide(f, face({0, 0.2}, {10, 0.2}, {0, 1}), rules));  // a parallel face 20 cm off
+  EXPECT_FALSE(facesCoincide(f, face({9, 0}, {20, 0}, {0, 1}), rules));     // collinear neighbour
+}
+
+}  // namespace
+}  // namespace mvp::eval

@@ -1,0 +1,126 @@
+#pragma once
+// A simulation scenario (docs/scenarios.md): which plan, which motion, which rig, and how the synthetic
+// site deviates from the plan and looks. Loaded from YAML with checked keys; relative paths resolve
+// against the YAML file's folder. Every default is the realistic, site-like setting.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry/se3.hpp"
+#include "sim/smooth_trajectory.hpp"
+
+namespace mvp::sim {
+
+struct GeneratedSiteParams {
+  std::uint64_t seed = 1;
+  double width_m = 36.0;          // building footprint
+  double depth_m = 22.0;
+  double column_spacing_m = 7.2;
+  double column_size_m = 0.4;
+  double exterior_thickness_m = 0.3;
+  double interior_thickness_m = 0.12;
+  double corridor_width_m = 2.2;
+};
+
+struct PlanSource {
+  std::string path;                         // PNG (Hilti convention) or DXF; empty when generated
+  std::optional<GeneratedSiteParams> generate;
+};
+
+struct TourParams {
+  double speed_mps = 1.0;         // walking speed
+  double standing_s = 4.0;        // standing still at the start (IMU initialization)
+  double head_turn_deg = 25.0;    // amplitude of looking around while walking
+  double turn_in_place_every_s = 25.0;
+  int waypoints = 8;              // random room/corridor points visited
+  double camera_height_m = 1.25;
+  double camera_pitch_deg = 20.0; // cam0 optical axis above the horizon (the Hilti runs: ~20 deg)
+  double clearance_m = 0.5;       // minimum distance of the path from walls
+  std::uint64_t seed = 0;         // 0: the scenario seed
+};
+
+struct TrajectorySource {
+  std::string tum_path;                     // replay of cam0 in the plan frame
+  std::optional<TourParams> tour;
+  TrajectoryFitOptions fit;
+};
+
+struct RigSource {
+  std::string calibration;   // kalibr_imucam_chain.yaml
+  std::string imu;           // kalibr_imu_chain.yaml
+  std::string masks;         // folder of mask_cam<i>.png (may hold none: masks come from the model)
+  double resolution_scale = 0.5;
+  double camera_rate_hz = 30.0;  // generated tours; replays render at the reference's stamps
+};
+
+struct BuildingParams {
+  double floor_z_m = 0.0;
+  double ceiling_height_m = 3.0;
+  double door_width_m = 1.0;
+  double door_height_m = 2.1;
+};
+
+struct AsBuiltParams {
+  double missing_interior_fraction = 0.15;  // planned interior wall faces not built yet
+  double offset_fraction = 0.2;             // interior walls built off their planned line
+  double offset_sigma_m = 0.04;
+  double clutter_per_100m2 = 2.5;           // material stacks, boxes, pallets
+  double props_per_100m2 = 1.5;             // clusters of shoring props
+  double scaffolds_per_100m2 = 0.3;         // scaffold frames in front of walls
+  double pipes_per_100m2 = 0.4;             // ducts and pipes under the ceiling
+  double path_clearance_m = 0.6;            // clutter keeps this far from the camera path
+};
+
+struct LabelNoiseParams {
+  double boundary_bleed_px = 6.0;   // wall <-> floor/ceiling bleed-through band (max width, pixels)
+  double confusion_rate = 0.03;     // fraction of the image in blobs with a wrong class
+  double blob_size_px = 25.0;
+};
+
+struct AppearanceParams {
+  double texture_contrast = 1.0;
+  double lighting_variation = 0.35;  // relative brightness change between areas
+  double noise_sigma = 2.5;          // read noise, 8-bit levels
+  double shot_noise = 0.15;          // variance per level
+  double vignetting = 0.45;          // brightness loss at the image circle
+  double motion_blur_exposure_s = 0.0;  // 0: no motion blur
+  bool labels = true;
+  LabelNoiseParams label_noise;
+};
+
+struct ImuParams {
+  double noise_scale = 1.0;
+  double gyro_bias_sigma = 0.003;    // rad/s, initial bias (BMI085-like after warm-up)
+  double accel_bias_sigma = 0.04;    // m/s^2
+  double gravity = 9.81;
+};
+
+struct InitPoseError {
+  double xy_sigma_m = 0.0;
+  double yaw_sigma_deg = 0.0;
+};
+
+struct Scenario {
+  std::string source;             // the YAML file
+  std::string name;
+  PlanSource floorplan;
+  TrajectorySource trajectory;
+  RigSource rig;
+  std::optional<double> start_time;
+  std::optional<double> duration_s;
+  std::uint64_t seed = 1;
+  BuildingParams building;
+  AsBuiltParams as_built;
+  AppearanceParams appearance;
+  ImuParams imu;
+  InitPoseError init_pose_error;
+  double init_pose_time_offset_s = 5.0;
+};
+
+// Loads and checks a scenario file; throws mvp::Error naming the file and the key.
+Scenario loadScenario(const std::string& path);
+// `name_or_path`: a YAML path, or the name of a built-in scenario in `scenario_dir` (configs/scenarios).
+std::string resolveScenarioPath(const std::string& name_or_path, const std::string& scenario_dir);
+
+}  // namespace mvp::sim

@@ -1,0 +1,31 @@
+#pragma once
+// `mvp_slam simulate`: builds the scenario's site and writes the whole dataset folder (images, labels,
+// IMU, calibration, plan files, ground truth, initial pose, walls_gt.json, scenario.json).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace mvp::sim {
+
+struct SimulateOptions {
+  std::string scenario;                  // a YAML path or a built-in name
+  std::string scenario_dir;              // where built-in names are looked up (configs/scenarios)
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;     // overrides the scenario's
+  std::optional<double> duration_s;      // overrides the scenario's
+  int threads = 0;                       // rendering threads; 0 = all cores
+  bool render = true;                    // false: everything but the images (fast, for tests)
+};
+
+struct SimulateSummary {
+  std::size_t frames = 0;
+  std::size_t imu_samples = 0;
+  std::size_t doors = 0;
+  double duration_s = 0;
+  double render_seconds = 0;
+  double total_seconds = 0;
+};
+
+SimulateSummary simulateToDataset(const SimulateOptions& options);
+
+}  // namespace mvp::sim

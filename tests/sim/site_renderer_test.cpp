@@ -1,0 +1,114 @@
+#include "sim/site_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "floorplan/raster_plan_loader.hpp"
+#include "sim/plan_extrusion.hpp"
+#include "sim/semantic_classes.hpp"
+#include "sim/sim_rig.hpp"
+#include "sim/tour_generator.hpp"
+
+namespace mvp::sim {
+namespace {
+
+const std::string kRigDir = std::string(MVP_SOURCE_DIR) + "/configs/scenarios/demo_rig/";
+
+struct Room {
+  SiteModel model;
+  SimRig rig;
+};
+
+// A 6 x 4 m room with 20 cm walls and a column, rendered at a tiny resolution (scale 0.08: 118 x 115).
+Room makeRoom() {
+  cv::Mat gray(500, 700, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(gray, cv::Point(50, 50), cv::Point(649, 449), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(gray, cv::Point(450, 200), cv::Point(489, 239), cv::Scalar(0), cv::FILLED);
+  const FloorPlan plan = rasterPlanFromImage(gray, 0.01, {0, 0}, "room");
+  Room room;
+  extrudePlanWalls(plan, 0.0, 3.0, 1, &room.model);
+  addFloorAndCeiling(plan, 0.0, 3.0, &room.model);
+  room.rig = loadSimRig(kRigDir + "kalibr_imucam_chain.yaml", kRigDir + "kalibr_imu_chain.yaml", "", 0.08);
+  return room;
+}
+
+SE3 cameraInRoom(double yaw) { return SE3(cam0Attitude(yaw, 0.3), Eigen::Vector3d(2.5, 2.5, 1.3)); }
+
+TEST(SiteRenderer, SeesWallsFloorAndCeilingWithLabelsInsideTheMask) {
+  const Room room = makeRoom();
+  AppearanceParams appearance;
+  appearance.label_noise.confusion_rate = 0;
+  appearance.label_noise.boundary_bleed_px = 0;
+  const SiteRenderer renderer(room.model, room.rig.rig.cameras, appearance, 1, {2});
+  const RigCamera& cam0 = room.rig.rig.camera(0);
+  const RenderedView view = renderer.render(0, cameraInRoom(0.0), 0);
+  ASSERT_EQ(view.image.size(), cv::Size(cam0.model->width(), cam0.model->height()));
+  ASSERT_EQ(view.labels.size(), view.image.size());
+  int walls = 0, floors = 0, ceilings = 0, void_inside = 0;
+  for (int v = 0; v < view.labels.rows; ++v) {
+    for (int u = 0; u < view.labels.cols; ++u) {
+      const auto l = view.labels.at<unsigned char>(v, u);
+      const bool valid = cam0.valid_mask.at<unsigned char>(v, u) != 0;
+      if (!valid) {
+        EXPECT_EQ(l, coco::kVoid);
+        EXPECT_EQ(view.image.at<unsigned char>(v, u), 0);
+        continue;
+      }
+      walls += l == coco::kWall;
+      floors += l == coco::kFloor;
+      ceilings += l == coco::kCeiling;
+      void_inside += l == coco::kVoid;
+    }
+  }
+  const int valid = cv::countNonZero(cam0.valid_mask);
+  EXPECT_GT(walls, valid / 5);
+  EXPECT_GT(floors, valid / 20);
+  EXPECT_GT(ceilings, valid / 20);
+  EXPECT_EQ(void_inside, 0);  // a closed room: every ray hits something
+  const double mean = cv::mean(view.image, cam0.valid_mask)[0];
+  EXPECT_GT(mean, 40.0);
+  EXPECT_LT(mean, 200.0);
+  int seen_runs = 0;
+  for (const int pixels : view.wall_run_pixels) seen_runs += pixels > 0;
+  EXPECT_GE(seen_runs, 2);
+}
+
+TEST(SiteRenderer, BackToBackCamerasSeeOppositeSidesAndNoiseIsDeterministic) {
+  const Room room = makeRoom();
+  const SiteRenderer renderer(room.model, room.rig.rig.cameras, AppearanceParams{}, 1, {1});
+  const RenderedView a = renderer.render(0, cameraInRoom(0.5), 3);
+  const RenderedView b = renderer.render(0, cameraInRoom(0.5), 3);
+  const RenderedView c = renderer.render(0, cameraInRoom(0.5), 4);
+  EXPECT_EQ(cv::norm(a.image, b.image, cv::NORM_L1), 0.0);
+  EXPECT_EQ(cv::norm(a.labels, b.labels, cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(a.image, c.image, cv::NORM_L1), 0.0);  // sensor noise differs between frames
+  // The column at x ~ 4.7 m is ahead of cam0 (looking +x) and behind cam1.
+  const SE3 T_cam0 = cameraInRoom(0.0);
+  const SE3 T_cam1 = T_cam0 * room.rig.rig.camera(0).T_imu_cam.inverse() * room.rig.rig.camera(1).T_imu_cam;
+  const auto columnPixels = [](const RenderedView& view) {
+    return cv::countNonZero(view.labels == coco::kBuildingOther);
+  };
+  const RenderedView front = renderer.render(0, T_cam0, 0);
+  const RenderedView back = renderer.render(1, T_cam1, 0);
+  EXPECT_GT(columnPixels(front), 5);
+  EXPECT_LT(columnPixels(back), columnPixels(front) / 4 + 3);
+}
+
+TEST(SiteRenderer, LabelNoiseChangesSomeButFewLabels) {
+  const Room room = makeRoom();
+  AppearanceParams clean;
+  clean.label_noise.confusion_rate = 0;
+  clean.label_noise.boundary_bleed_px = 0;
+  const SiteRenderer exact(room.model, room.rig.rig.cameras, clean, 1, {1});
+  const SiteRenderer noisy(room.model, room.rig.rig.cameras, AppearanceParams{}, 1, {1});
+  const RenderedView a = exact.render(0, cameraInRoom(0.2), 0);
+  const RenderedView b = noisy.render(0, cameraInRoom(0.2), 0);
+  const int changed = cv::countNonZero(a.labels != b.labels);
+  const int valid = cv::countNonZero(room.rig.rig.camera(0).valid_mask);
+  EXPECT_GT(changed, 0);
+  EXPECT_LT(changed, valid / 4);
+}
+
+}  // namespace
+}  // namespace mvp::sim

@@ -1,0 +1,54 @@
+// `mvp_slam simulate`: renders a synthetic sequence of a scenario into a dataset folder.
+#include <filesystem>
+#include <optional>
+
+#include "sim/contact_sheet.hpp"
+#include "sim/simulation.hpp"
+#include "tools/commands.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mvp::tools {
+namespace {
+
+// Built-in scenario names are looked up in ./configs/scenarios, then beside the program's source tree
+// (build/bin/mvp_slam -> configs/scenarios).
+std::string builtinScenarioDir() {
+  std::error_code ec;
+  if (fs::is_directory("configs/scenarios", ec)) return "configs/scenarios";
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path candidate = exe.parent_path().parent_path().parent_path() / "configs" / "scenarios";
+    if (fs::is_directory(candidate, ec)) return candidate.string();
+  }
+  return "configs/scenarios";
+}
+
+}  // namespace
+
+Command addSimulateCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("simulate", "render a synthetic sequence to a dataset folder");
+  auto options = std::make_shared<sim::SimulateOptions>();
+  auto seed = std::make_shared<std::optional<std::uint64_t>>();
+  auto duration = std::make_shared<std::optional<double>>();
+  auto no_images = std::make_shared<bool>(false);
+  auto sheet = std::make_shared<std::string>();
+  command->add_option("--scenario", options->scenario, "scenario name (configs/scenarios) or YAML file")->required();
+  command->add_option("--out", options->out_dir, "dataset folder to write")->required();
+  command->add_option("--seed", *seed, "override the scenario's seed");
+  command->add_option("--duration", *duration, "override the scenario's duration (s)")->check(CLI::PositiveNumber);
+  command->add_option("--threads", options->threads, "rendering threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  command->add_flag("--no-images", *no_images, "write IMU, ground truth and plan files only");
+  command->add_option("--contact-sheet", *sheet, "also write a PNG of a few frames of both cameras with labels");
+  return {command, [options, seed, duration, no_images, sheet] {
+            options->seed = *seed;
+            options->duration_s = *duration;
+            options->render = !*no_images;
+            options->scenario_dir = builtinScenarioDir();
+            sim::simulateToDataset(*options);
+            if (!sheet->empty() && options->render) sim::writeContactSheet(options->out_dir, *sheet);
+            return 0;
+          }};
+}
+
+}  // namespace mvp::tools

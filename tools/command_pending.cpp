@@ -23,12 +23,6 @@ Command pending(CLI::App& app, const std::string& name, const std::string& descr
 
 std::vector<Command> addPendingCommands(CLI::App& app) {
   return {
-      pending(app, "simulate", "render a synthetic sequence to a dataset folder", "simulator"),
-      pending(app, "eval", "score a run against the reference trajectory and walls", "evaluation"),
-      pending(app, "plot", "plot plan, ground truth, estimate and matched walls", "evaluation"),
-      pending(app, "floorplan", "load, register and canonicalize a floor plan", "floor-plan"),
-      pending(app, "convert", "convert a ROS 2 bag (Hilti layout) to a dataset folder", "real-data ingestion"),
-      pending(app, "submit", "package runs as a Hilti challenge submission", "real-data ingestion"),
       pending(app, "ablate", "run scenarios x configs x seeds and write the tables", "evaluation"),
   };
 }

@@ -13,6 +13,12 @@ struct Command {
 
 Command addRunCommand(CLI::App& app);
 Command addListCommand(CLI::App& app);
+Command addFloorplanCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
+Command addPlotCommand(CLI::App& app);
+Command addSimulateCommand(CLI::App& app);
+Command addConvertCommand(CLI::App& app);
+Command addSubmitCommand(CLI::App& app);
 // Subcommands whose capability lands in a later issue: they parse their arguments and say so.
 std::vector<Command> addPendingCommands(CLI::App& app);
 

@@ -16,7 +16,11 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "debug logging");
   app.add_flag("-q,--quiet", quiet, "warnings and errors only");
 
-  std::vector<mvp::tools::Command> commands{mvp::tools::addRunCommand(app), mvp::tools::addListCommand(app)};
+  std::vector<mvp::tools::Command> commands{mvp::tools::addRunCommand(app), mvp::tools::addListCommand(app),
+                                            mvp::tools::addSimulateCommand(app),
+                                            mvp::tools::addEvalCommand(app), mvp::tools::addPlotCommand(app),
+                                            mvp::tools::addFloorplanCommand(app),
+                                            mvp::tools::addConvertCommand(app), mvp::tools::addSubmitCommand(app)};
   for (auto& pending : mvp::tools::addPendingCommands(app)) commands.push_back(pending);
 
   try {

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "tests/support/hilti_bag.hpp"
 #include "tests/support/shared_data.hpp"
 #include "tests/support/synthetic_dataset.hpp"
 
@@ -151,6 +152,26 @@ TEST(Cli, RunWritesTheRunFolder) {
   for (const char* file : {"trajectory.tum", "run.json", "config.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/run/" + file)) << file;
   }
+}
+
+// The real-data path end to end: bag -> convert (with calibration) -> run -> submit.
+TEST(Cli, ConvertRunAndSubmitABag) {
+  const std::string dir = test::scratchDir();
+  const std::string bag = test::writeHiltiBag(dir, "floor_1_2025-05-05_run_1", {.frames = 30});
+  test::SyntheticDatasetOptions calib_only;
+  calib_only.duration_s = 0.1;
+  test::writeSyntheticDataset(dir + "/rig", calib_only);
+  const std::string dataset = dir + "/data/floor_1_2025-05-05_run_1";
+  Result result = runCli("-q convert --bag " + bag + " --out " + dataset + " --calib " + dir +
+                         "/rig/calib/kalibr_imucam_chain.yaml");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(std::filesystem::exists(dataset + "/calib/kalibr_imu_chain.yaml"));
+  result = runCli("-q run --config " + kConfig + " --dataset " + dataset + " --out " + dir + "/run");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = runCli("submit --runs " + dir + "/run --out " + dir + "/submission.zip");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/submission.zip"));
+  EXPECT_EQ(runCli("-q convert --bag " + dir + "/nothing --out " + dir + "/x").exit_code, 1);
 }
 
 }  // namespace

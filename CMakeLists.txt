@@ -24,6 +24,10 @@ add_compile_options(-Wall -Wextra)
 if(MVP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches to its own aligned allocator under ASan, while Debian's prebuilt libceres.a frees with
+  # plain free(): mixed template instances then free what the other allocated. malloc is 16-byte aligned
+  # on x86-64 (Eigen's default alignment), so the plain allocator is correct and consistent here.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -13,11 +13,9 @@ namespace {
 
 // Full size: 50 keyframes, 2000 points (~1 s in RelWithDebInfo). Under AddressSanitizer (the Debug CI
 // run, ~20x slower) the same problem shrinks to 20 keyframes and 600 points.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kKeyframes = 20, kPoints = 600;
-#else
+// The full size of the issue, also under the sanitizers: a smaller problem leaves the scale too weakly
+// observed for the stated bounds.
 constexpr int kKeyframes = 50, kPoints = 2000;
-#endif
 
 TEST(SyntheticBundleAdjustment, ConvergesToGroundTruthFromANoisyStart) {
   test::SyntheticBundleAdjustment ba = test::makeSyntheticBundleAdjustment(kKeyframes, kPoints);

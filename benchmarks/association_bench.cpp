@@ -1,8 +1,8 @@
-// Drift-aware association: the cost of associating one wall against a real plan, and the simulated-
-// sequence check (precision/recall on the Hilti reference trajectories through their real plans, with
-// plan-derived walls, as-built offsets and ~1% drift; see docs/floorplan.md). The sequence check writes
-// benchmarks/results/association.{json,md} (relative to the working directory, which
-// scripts/run_benchmarks.sh sets to the project root); run it alone with
+// Drift-aware association: the cost of associating one wall against a real plan, and the sequence checks
+// (precision/recall under ~1% drift, see docs/floorplan.md) on two kinds of walls: plan-derived ones along
+// the Hilti reference trajectories (benchmarks/results/association.{json,md}) and the simulator's as-built
+// walls of its scenarios (association_simulated.{json,md}). Paths are relative to the working directory,
+// which scripts/run_benchmarks.sh sets to the project root; run them alone with
 //   build/bin/mvp_bench --benchmark_filter=Association
 #include <benchmark/benchmark.h>
 
@@ -10,14 +10,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "core/io/json_file.hpp"
 #include "core/io/tum.hpp"
 #include "floorplan/association_sequence_check.hpp"
 #include "floorplan/raster_plan_loader.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulated_site.hpp"
+#include "sim/walls_ground_truth.hpp"
 
 namespace {
+
+std::string scratch() { return (std::filesystem::temp_directory_path() / "mvp_association_bench").string(); }
 
 std::string sharedData(const std::string& relative) {
   const char* env = std::getenv("MVP_SHARED_DATA");
@@ -69,9 +75,72 @@ std::vector<Variant> variants() {
 
 constexpr int kSeeds = 2;
 
-void BM_AssociationSimulatedSequences(benchmark::State& state) {
+// One sequence check: a site seen along a trajectory, with the drift's seed.
+struct CheckRun {
+  std::string name;  // the sequence, reported per run
+  const mvp::FloorPlan* plan;
+  mvp::SequenceSite site;
+  std::vector<mvp::TrajectorySample> samples;
+  std::uint32_t seed;
+};
+
+std::vector<mvp::TrajectorySample> planPositions(const std::vector<mvp::StampedPose>& poses) {
+  std::vector<mvp::TrajectorySample> samples;
+  for (const auto& pose : poses) samples.push_back({pose.t, pose.pose.translation().head<2>()});
+  return samples;
+}
+
+// Every variant over every run: a markdown table (one row per variant) and the JSON with per-run numbers.
+// Returns the default variant's total.
+mvp::SequenceCheckResult runVariants(const std::vector<CheckRun>& runs, std::ostringstream& md, nlohmann::json& doc) {
+  md << "| variant | detected | accepted | correct | precision | recall | max drift (m) | description |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  mvp::SequenceCheckResult headline;
+  for (const auto& variant : variants()) {
+    mvp::SequenceCheckResult total;
+    std::map<std::string, mvp::SequenceCheckResult> by_name;
+    for (const CheckRun& run : runs) {
+      mvp::SequenceCheckOptions options = variant.options;
+      options.seed = run.seed;
+      const auto result = mvp::runAssociationSequenceCheck(*run.plan, run.site, run.samples, variant.params, options);
+      by_name[run.name].add(result);
+      total.add(result);
+    }
+    nlohmann::json per_run = nlohmann::json::array();
+    for (const auto& [name, r] : by_name) {
+      per_run.push_back({{"run", name}, {"detected", r.detected}, {"accepted", r.accepted}, {"correct", r.correct},
+                         {"precision", r.precision()}, {"recall", r.recall()}, {"max_drift_m", r.max_drift_m}});
+    }
+    doc["variants"][variant.name] = {
+        {"description", variant.description}, {"detected", total.detected}, {"accepted", total.accepted},
+        {"correct", total.correct}, {"precision", total.precision()}, {"recall", total.recall()},
+        {"rejected", {{"no_candidate", total.no_candidate}, {"above_ceiling", total.above_ceiling},
+                      {"runner_up", total.runner_up}, {"same_class_competitor", total.competitor}}},
+        {"max_drift_m", total.max_drift_m}, {"travelled_m", total.travelled_m}, {"runs", per_run}};
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %.3f | %.3f | %.2f | %s |\n", variant.name.c_str(),
+                  total.detected, total.accepted, total.correct, total.precision(), total.recall(), total.max_drift_m,
+                  variant.description.c_str());
+    md << line;
+    if (variant.name == "default") headline = total;
+  }
+  return headline;
+}
+
+void recordResults(benchmark::State& state, const mvp::SequenceCheckResult& headline, const std::string& stem,
+                   const nlohmann::json& doc, const std::string& md) {
+  state.counters["precision"] = headline.precision();
+  state.counters["recall"] = headline.recall();
+  state.counters["detected"] = headline.detected;
+  if (std::filesystem::is_directory("benchmarks/results")) {
+    mvp::writeJsonFile("benchmarks/results/" + stem + ".json", doc);
+    mvp::writeTextFileAtomically("benchmarks/results/" + stem + ".md", md);
+  }
+}
+
+void BM_AssociationPlanDerivedWalls(benchmark::State& state) {
   std::map<std::string, mvp::FloorPlan> plans;
-  std::vector<std::pair<const Sequence*, std::vector<mvp::TrajectorySample>>> runs;
+  std::vector<std::pair<const Sequence*, std::vector<mvp::TrajectorySample>>> sequences;
   for (const auto& seq : kSequences) {
     const std::string gt = sharedData("hilti2026/groundtruth/" + seq.run + ".txt");
     const std::string png = sharedData("hilti2026/floorplans/masks_with_windows/" + seq.plan_file);
@@ -80,61 +149,78 @@ void BM_AssociationSimulatedSequences(benchmark::State& state) {
       return;
     }
     if (!plans.count(seq.plan_file)) plans.emplace(seq.plan_file, mvp::loadRasterPlan(png));
-    std::vector<mvp::TrajectorySample> samples;
-    for (const auto& pose : mvp::readTum(gt)) samples.push_back({pose.t, pose.pose.translation().head<2>()});
-    runs.emplace_back(&seq, std::move(samples));
+    sequences.emplace_back(&seq, planPositions(mvp::readTum(gt)));
+  }
+  std::vector<CheckRun> runs;
+  for (const auto& [seq, samples] : sequences) {
+    const mvp::FloorPlan& plan = plans.at(seq->plan_file);
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      runs.push_back({seq->run, &plan, mvp::planDerivedSite(plan), samples, static_cast<std::uint32_t>(seed)});
+    }
   }
   nlohmann::json doc;
-  doc["note"] = "detected walls are plan faces visible from the reference trajectory (plan-derived) until the "
-                "simulator's walls_gt.json exists; perturbed by as-built offsets, fit noise and random-walk drift";
+  doc["note"] = "detected walls are plan faces visible from the reference trajectory (plan-derived), perturbed by "
+                "drawn as-built offsets, fit noise and random-walk drift; see association_simulated for the "
+                "simulator's as-built walls";
   std::ostringstream md;
-  md << "# Drift-aware association on the Hilti reference trajectories\n\n"
+  md << "# Drift-aware association on the Hilti reference trajectories, plan-derived walls\n\n"
      << "Detected walls = plan faces (masks_with_windows) visible from the LiDAR reference trajectory within the "
         "0.5-6 m depth band (2D ray casting), as-built offset N(0, 3 cm) / N(0, 0.3 deg), fit noise N(0, 2 cm) / "
         "N(0, 1 deg), random-walk drift ~1% of distance travelled; "
-     << kSeeds << " seeds x 3 runs per variant. Plan-derived walls until the simulator's walls_gt.json exists.\n\n"
-     << "| variant | detected | accepted | correct | precision | recall | max drift (m) | description |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << kSeeds << " seeds x 3 runs per variant. The simulator's as-built walls: association_simulated.md.\n\n";
   mvp::SequenceCheckResult headline;
-  for (auto _ : state) {
-    for (const auto& variant : variants()) {
-      mvp::SequenceCheckResult total;
-      nlohmann::json per_run = nlohmann::json::array();
-      for (const auto& [seq, samples] : runs) {
-        mvp::SequenceCheckResult run_total;
-        for (int seed = 1; seed <= kSeeds; ++seed) {
-          mvp::SequenceCheckOptions options = variant.options;
-          options.seed = static_cast<std::uint32_t>(seed);
-          run_total.add(mvp::runAssociationSequenceCheck(plans.at(seq->plan_file), samples, variant.params, options));
-        }
-        per_run.push_back({{"run", seq->run}, {"detected", run_total.detected}, {"accepted", run_total.accepted},
-                           {"correct", run_total.correct}, {"precision", run_total.precision()},
-                           {"recall", run_total.recall()}, {"max_drift_m", run_total.max_drift_m}});
-        total.add(run_total);
-      }
-      doc["variants"][variant.name] = {
-          {"description", variant.description}, {"detected", total.detected}, {"accepted", total.accepted},
-          {"correct", total.correct}, {"precision", total.precision()}, {"recall", total.recall()},
-          {"rejected", {{"no_candidate", total.no_candidate}, {"above_ceiling", total.above_ceiling},
-                        {"runner_up", total.runner_up}, {"same_class_competitor", total.competitor}}},
-          {"max_drift_m", total.max_drift_m}, {"travelled_m", total.travelled_m}, {"runs", per_run}};
-      char line[512];
-      std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %.3f | %.3f | %.2f | %s |\n", variant.name.c_str(),
-                    total.detected, total.accepted, total.correct, total.precision(), total.recall(), total.max_drift_m,
-                    variant.description.c_str());
-      md << line;
-      if (variant.name == "default") headline = total;
+  for (auto _ : state) headline = runVariants(runs, md, doc);
+  recordResults(state, headline, "association", doc, md.str());
+}
+BENCHMARK(BM_AssociationPlanDerivedWalls)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The simulator's scenarios (replays of the three reference runs, tours on three more plans, the demo):
+// the as-built site of each seed (unbuilt walls, offsets, door cuts) and its walls_gt.json walls.
+const char* const kSimulatedScenarios[] = {"floor_1-2025-05-05", "floor_2-2025-05-05", "floor_2-2025-10-28",
+                                           "tour_floor_EG", "tour_floor_4", "tour_floor_UG1", "demo"};
+
+void BM_AssociationSimulatorWalls(benchmark::State& state) {
+  if (sharedData("hilti2026/groundtruth").empty()) {
+    state.SkipWithError("../shared/data/hilti2026 not found (set MVP_SHARED_DATA)");
+    return;
+  }
+  std::vector<std::unique_ptr<mvp::sim::SimulatedSite>> sites;
+  std::vector<CheckRun> runs;
+  nlohmann::json walls_per_site = nlohmann::json::array();
+  for (const char* name : kSimulatedScenarios) {
+    mvp::sim::Scenario scenario = mvp::sim::loadScenario(std::string("configs/scenarios/") + name + ".yaml");
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      scenario.seed = static_cast<std::uint64_t>(seed);
+      const std::string work = scratch() + "/" + name + "-" + std::to_string(seed);
+      std::filesystem::create_directories(work);
+      sites.push_back(std::make_unique<mvp::sim::SimulatedSite>(mvp::sim::buildSimulatedSite(scenario, work)));
+      const mvp::sim::SimulatedSite& site = *sites.back();
+      const nlohmann::json walls_gt =
+          mvp::sim::wallsGroundTruth(site.planned, site.as_built, site.model, mvp::sim::WallVisibility{});
+      runs.push_back({name, &site.planned, mvp::simulatedSite(site.planned, site.as_built, walls_gt, name),
+                      planPositions(site.groundTruth()), static_cast<std::uint32_t>(seed)});
+      walls_per_site.push_back({{"scenario", name}, {"seed", seed}, {"planned_faces", site.planned.faces.size()},
+                                {"built_faces", walls_gt["walls"].size()}, {"removed_faces", site.removed_faces},
+                                {"offset_faces", site.offset_faces}, {"doors", site.doors.size()}});
     }
   }
-  state.counters["precision"] = headline.precision();
-  state.counters["recall"] = headline.recall();
-  state.counters["detected"] = headline.detected;
-  if (std::filesystem::is_directory("benchmarks/results")) {
-    mvp::writeJsonFile("benchmarks/results/association.json", doc);
-    mvp::writeTextFileAtomically("benchmarks/results/association.md", md.str());
-  }
+  nlohmann::json doc;
+  doc["note"] = "detected walls are the simulator's as-built walls (walls_gt.json of each scenario and seed) seen "
+                "from the simulated trajectory by 2D ray casting on the as-built raster; fit noise and random-walk "
+                "drift as in association.md, no drawn as-built deviation (the site has its own)";
+  doc["sites"] = walls_per_site;
+  std::ostringstream md;
+  md << "# Drift-aware association on the simulator's as-built walls\n\n"
+     << "Scenarios: the three replays, the tours on floor_EG, floor_4 and floor_UG1, and the demo site; "
+     << kSeeds << " seeds each (the seed changes the as-built site: which planned walls are missing, which are "
+        "offset, and the drift). Detected walls = walls_gt.json walls seen within the 0.5-6 m band (2D ray casting on "
+        "the as-built raster, door cuts included), fit noise N(0, 2 cm) / N(0, 1 deg), random-walk drift ~1% of "
+        "distance travelled. `build/bin/mvp_bench --benchmark_filter=AssociationSimulatorWalls`.\n\n";
+  mvp::SequenceCheckResult headline;
+  for (auto _ : state) headline = runVariants(runs, md, doc);
+  recordResults(state, headline, "association_simulated", doc, md.str());
 }
-BENCHMARK(BM_AssociationSimulatedSequences)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_AssociationSimulatorWalls)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_AssociateOneWall(benchmark::State& state) {
   const std::string png = sharedData("hilti2026/floorplans/masks_with_windows/floor_1.png");

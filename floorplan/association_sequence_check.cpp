@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
+#include "core/error.hpp"
 #include "floorplan/drift_tracker.hpp"
 #include "floorplan/face_index.hpp"
 
@@ -21,17 +23,17 @@ struct FaceTrack {
   double offset_m = 0.0, yaw_rad = 0.0;  // as-built deviation of this wall
 };
 
-// The face hit by a ray from `origin`: the first wall pixel along it within the depth band, snapped to the
-// nearest face that faces the camera.
-std::optional<std::pair<std::size_t, double>> castRay(const FloorPlan& plan, const FaceIndex& index,
+// The wall hit by a ray from `origin`: the first wall pixel along it within the depth band, snapped to the
+// nearest wall surface that faces the camera.
+std::optional<std::pair<std::size_t, double>> castRay(const FloorPlan& raster, const FaceIndex& index,
                                                       const std::vector<WallFace>& faces, const Eigen::Vector2d& origin,
                                                       const Eigen::Vector2d& dir, const SequenceCheckOptions& o) {
-  const double step = plan.resolution_m;
+  const double step = raster.resolution_m;
   for (double r = step; r <= o.depth_max_m; r += step) {
     const Eigen::Vector2d p = origin + r * dir;
-    const auto px = plan.pixelAt(p);
+    const auto px = raster.pixelAt(p);
     if (!px) return std::nullopt;
-    if (plan.walls.at<unsigned char>(*px) == 0) continue;
+    if (raster.walls.at<unsigned char>(*px) == 0) continue;
     if (r < o.depth_min_m) return std::nullopt;
     const auto face = index.nearest(p, 3.0 * step, [&](const WallFace& f) { return f.normal.dot(origin - p) > 0.0; });
     if (!face) return std::nullopt;
@@ -62,19 +64,53 @@ void SequenceCheckResult::add(const SequenceCheckResult& o) {
   max_drift_m = std::max(max_drift_m, o.max_drift_m);
 }
 
-SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std::vector<TrajectorySample>& trajectory,
+SequenceSite planDerivedSite(const FloorPlan& plan) {
+  SequenceSite site;
+  site.raster = &plan;
+  site.draw_asbuilt_deviations = true;
+  for (std::size_t i = 0; i < plan.faces.size(); ++i) site.walls.push_back({plan.faces[i], i});
+  return site;
+}
+
+SequenceSite simulatedSite(const FloorPlan& plan, const FloorPlan& as_built, const nlohmann::json& walls_gt,
+                           const std::string& source) {
+  std::unordered_map<int, std::size_t> by_id;
+  for (std::size_t i = 0; i < plan.faces.size(); ++i) by_id.emplace(plan.faces[i].id, i);
+  SequenceSite site;
+  site.raster = &as_built;
+  const nlohmann::json& walls = walls_gt.at("walls");
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const nlohmann::json& w = walls[k];
+    const auto face = by_id.find(w.at("id").get<int>());
+    if (face == by_id.end()) {
+      throw Error(source, "walls[" + std::to_string(k) + "].id", "no plan face has id " + w.at("id").dump());
+    }
+    WallFace surface = plan.faces[face->second];
+    surface.p0 = {w.at("p0")[0].get<double>(), w.at("p0")[1].get<double>()};
+    surface.p1 = {w.at("p1")[0].get<double>(), w.at("p1")[1].get<double>()};
+    site.walls.push_back({surface, face->second});
+  }
+  return site;
+}
+
+SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const SequenceSite& site,
+                                                const std::vector<TrajectorySample>& trajectory,
                                                 const AssociationParams& params, const SequenceCheckOptions& o) {
   const std::vector<WallFace>& faces = plan.faces;
-  const FaceIndex index(faces, 1.0);
+  std::vector<WallFace> surfaces;
+  for (const SiteWall& wall : site.walls) surfaces.push_back(wall.surface);
+  const FaceIndex index(surfaces, 1.0);
   const WallAssociator associator(params, faces);
   DriftTracker tracker(params.parallel_dot, params.initial_length_m);
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
 
-  std::vector<FaceTrack> tracks(faces.size());
-  for (auto& track : tracks) {
-    track.offset_m = o.asbuilt_offset_sigma_m * gauss(rng);
-    track.yaw_rad = o.asbuilt_yaw_sigma_deg * kDeg * gauss(rng);
+  std::vector<FaceTrack> tracks(surfaces.size());
+  if (site.draw_asbuilt_deviations) {
+    for (auto& track : tracks) {
+      track.offset_m = o.asbuilt_offset_sigma_m * gauss(rng);
+      track.yaw_rad = o.asbuilt_yaw_sigma_deg * kDeg * gauss(rng);
+    }
   }
   SequenceCheckResult result;
   Eigen::Vector2d drift = Eigen::Vector2d::Zero();  // estimate - truth, position
@@ -94,10 +130,10 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std
     result.travelled_m += moved;
     result.max_drift_m = std::max(result.max_drift_m, drift.norm());
 
-    std::vector<int> seen_now(faces.size(), 0);
+    std::vector<int> seen_now(surfaces.size(), 0);
     for (int k = 0; k < o.rays; ++k) {
       const double a = 2.0 * M_PI * k / o.rays;
-      const auto hit = castRay(plan, index, faces, sample.position, {std::cos(a), std::sin(a)}, o);
+      const auto hit = castRay(*site.raster, index, surfaces, sample.position, {std::cos(a), std::sin(a)}, o);
       if (!hit) continue;
       FaceTrack& track = tracks[hit->first];
       track.t_min = std::min(track.t_min, hit->second);
@@ -105,7 +141,7 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std
       seen_now[hit->first] = 1;
     }
     const Eigen::Rotation2Dd est_rot(drift_yaw);
-    for (std::size_t i = 0; i < faces.size(); ++i) {
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
       FaceTrack& track = tracks[i];
       track.observations += seen_now[i];
       if (track.emitted || track.observations < o.min_observations ||
@@ -113,24 +149,24 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std
         continue;
       }
       track.emitted = true;
-      // The as-built wall seen (plan face moved and turned), fitted with noise, then placed through the
-      // drifting estimate: p_est = c_true + drift + R(drift_yaw) (p - c_true).
-      const WallFace& face = faces[i];
-      const double t0 = std::max(0.0, track.t_min), t1 = std::min(face.length(), track.t_max);
-      const Eigen::Vector2d mid = face.p0 + face.direction() * (0.5 * (t0 + t1));
+      // The wall seen (its surface moved and turned by any drawn deviation), fitted with noise, then placed
+      // through the drifting estimate: p_est = c_true + drift + R(drift_yaw) (p - c_true).
+      const WallFace& surface = surfaces[i];
+      const double t0 = std::max(0.0, track.t_min), t1 = std::min(surface.length(), track.t_max);
+      const Eigen::Vector2d mid = surface.p0 + surface.direction() * (0.5 * (t0 + t1));
       const double yaw = track.yaw_rad + o.fit_yaw_sigma_deg * kDeg * gauss(rng);
       const double offset = track.offset_m + o.fit_offset_sigma_m * gauss(rng);
       const Eigen::Rotation2Dd wall_rot(yaw);
-      const Eigen::Vector2d centre = mid + offset * face.normal;
+      const Eigen::Vector2d centre = mid + offset * surface.normal;
       auto place = [&](const Eigen::Vector2d& p) {
         const Eigen::Vector2d built = centre + wall_rot * (p - mid);
         return Eigen::Vector2d(sample.position + drift + est_rot * (built - sample.position));
       };
       DetectedWall wall;
       wall.id = static_cast<int>(i);
-      wall.p0 = place(face.p0 + face.direction() * t0);
-      wall.p1 = place(face.p0 + face.direction() * t1);
-      wall.normal = est_rot * (wall_rot * face.normal);
+      wall.p0 = place(surface.p0 + surface.direction() * t0);
+      wall.p1 = place(surface.p0 + surface.direction() * t1);
+      wall.normal = est_rot * (wall_rot * surface.normal);
       ++result.detected;
       const AssociationResult match = associator.associate(wall, tracker.lengthSince(wall.normal));
       switch (match.outcome) {
@@ -141,8 +177,9 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std
         case AssociationOutcome::Accepted: break;
       }
       ++result.accepted;
+      const std::size_t realized = site.walls[i].plan_face;
       const WallFace& matched = faces[*match.face_index];
-      result.correct += (*match.face_index == i || sameFace(face, matched));
+      result.correct += (*match.face_index == realized || sameFace(faces[realized], matched));
       if (matched.wall_class == WallClass::Exterior) tracker.acceptExterior(matched.normal);
       if (o.correct_on_accept) {
         // The integration stage pulls the estimate onto the matched face along its normal only.

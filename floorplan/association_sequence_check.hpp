@@ -3,9 +3,12 @@
 // camera sees within the depth band taken as the "detected walls" (2D ray casting on the wall raster),
 // perturbed by as-built deviations, wall-fit noise and a random-walk drift of about 1% of the distance
 // travelled, then associated one by one as they are confirmed. An accepted match corrects the drift along
-// its face normal, as the integration stage would. Until the simulator's walls_gt.json exists, the
-// detected walls are derived from the plan itself (see docs/floorplan.md).
+// its face normal, as the integration stage would. The walls the camera sees are either the plan's own
+// faces with drawn as-built deviations, or the as-built walls of a simulated site (its walls_gt.json:
+// unbuilt walls missing, real offsets, door cuts), each knowing the plan face it realizes.
 #include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "floorplan/association.hpp"
@@ -48,7 +51,30 @@ struct SequenceCheckResult {
   void add(const SequenceCheckResult& other);
 };
 
-SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const std::vector<TrajectorySample>& trajectory,
+// A wall of the site the camera moves through: its surface and the plan face it realizes.
+struct SiteWall {
+  WallFace surface;        // plan frame
+  std::size_t plan_face;   // index into the plan's faces
+};
+
+struct SequenceSite {
+  const FloorPlan* raster = nullptr;  // what the rays hit (non-zero pixels are walls); must outlive the check
+  std::vector<SiteWall> walls;
+  // Plan-derived walls are the plan's faces exactly, so the options' as-built deviations are drawn for
+  // them; a simulated site's walls already are as built.
+  bool draw_asbuilt_deviations = false;
+};
+
+// The plan's faces as the site: every face built exactly where planned (plus the drawn deviations).
+SequenceSite planDerivedSite(const FloorPlan& plan);
+
+// A simulated site from its as-built raster and walls_gt.json ({"walls": [{"id", "p0", "p1", "normal", ...}]},
+// ids being the plan's face ids). Throws mvp::Error(source, ...) on an id the plan does not have.
+SequenceSite simulatedSite(const FloorPlan& plan, const FloorPlan& as_built, const nlohmann::json& walls_gt,
+                           const std::string& source);
+
+SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const SequenceSite& site,
+                                                const std::vector<TrajectorySample>& trajectory,
                                                 const AssociationParams& params, const SequenceCheckOptions& options);
 
 }  // namespace mvp

@@ -14,13 +14,16 @@ constexpr double kCell_m = 0.1;
 constexpr double kRate_hz = 100.0;
 constexpr double kWallCrossingCost = 40.0;   // a door through a thin wall costs like a 4 m detour
 constexpr double kMaxCrossableWall_m = 0.35; // thicker walls (facade, cores) are never crossed
+// Facades drawn with their windows open (Hilti's masks_with_windows) are piers with ~2 m gaps; closed over
+// this width they separate the building from the outside again.
+constexpr double kFacadeGapClosing_m = 3.0;
 
 struct Grid {
   int cols = 0, rows = 0;
   Eigen::Vector2d lo;
   cv::Mat free_distance;   // m to the nearest wall, for free cells inside the building
   cv::Mat crossable;       // thin-wall cells a door may be cut through
-  cv::Mat inside;          // free cells not connected to the raster border
+  cv::Mat inside;          // free cells not connected to the raster border through gaps narrower than a window
 
   Eigen::Vector2d centre(int c, int r) const { return lo + Eigen::Vector2d(c + 0.5, r + 0.5) * kCell_m; }
 };
@@ -40,13 +43,16 @@ Grid buildGrid(const FloorPlan& plan) {
   cv::Mat wall_depth;
   cv::distanceTransform(walls, wall_depth, cv::DIST_L2, 3);
   g.crossable = (wall_depth * kCell_m <= 0.5 * kMaxCrossableWall_m) & (walls > 0);
-  cv::Mat outside = (walls == 0);
+  const int gap = static_cast<int>(std::lround(kFacadeGapClosing_m / kCell_m)) | 1;
+  cv::Mat closed;
+  cv::morphologyEx(walls, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {gap, gap}));
+  cv::Mat outside = (closed == 0);
   const auto fillFrom = [&](int x, int y) {
     if (outside.at<unsigned char>(y, x) == 255) cv::floodFill(outside, cv::Point(x, y), cv::Scalar(128));
   };
   for (int x = 0; x < g.cols; ++x) fillFrom(x, 0), fillFrom(x, g.rows - 1);
   for (int y = 0; y < g.rows; ++y) fillFrom(0, y), fillFrom(g.cols - 1, y);
-  g.inside = outside == 255;
+  g.inside = (walls == 0) & (outside != 128);  // free, and not reached from the border
   return g;
 }
 

@@ -35,7 +35,7 @@ TEST(AssociationSequenceCheck, MatchesMostVisibleWallsCorrectly) {
   const FloorPlan plan = site();
   SequenceCheckOptions options;
   options.seed = 3;
-  const SequenceCheckResult r = runAssociationSequenceCheck(plan, loop(), AssociationParams{}, options);
+  const SequenceCheckResult r = runAssociationSequenceCheck(plan, planDerivedSite(plan), loop(), AssociationParams{}, options);
   EXPECT_GT(r.detected, 8);
   EXPECT_GT(r.travelled_m, 35.0);
   EXPECT_GE(r.precision(), 0.9);
@@ -48,8 +48,8 @@ TEST(AssociationSequenceCheck, HugeDriftWithoutCorrectionLosesMatches) {
   SequenceCheckOptions options;
   options.drift_fraction = 0.2;
   options.correct_on_accept = false;
-  const SequenceCheckResult drifted = runAssociationSequenceCheck(plan, loop(), AssociationParams{}, options);
-  const SequenceCheckResult clean = runAssociationSequenceCheck(plan, loop(), AssociationParams{}, SequenceCheckOptions{});
+  const SequenceCheckResult drifted = runAssociationSequenceCheck(plan, planDerivedSite(plan), loop(), AssociationParams{}, options);
+  const SequenceCheckResult clean = runAssociationSequenceCheck(plan, planDerivedSite(plan), loop(), AssociationParams{}, SequenceCheckOptions{});
   EXPECT_LT(drifted.correct, clean.correct);
   EXPECT_GT(drifted.max_drift_m, 3.0);
 }

@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev libzstd-dev liblz4-dev libzip-dev
   python3
+  python3-onnx  # the segmenter tests write a tiny ONNX model with it
 )
 
 # `--fuzz` adds what `make fuzz` needs (clang with the libFuzzer runtime).

@@ -1,0 +1,54 @@
+#pragma once
+// A map point's wall label from the segmenter's per-frame labels at its projection (paper Sec. III-C):
+// each observation passes the depth band, the gravity filter demotes a wall label when the point's
+// viewing normal (mean viewing direction) is near vertical, i.e. the point is seen from above or below
+// as floor and ceiling are (boundary bleed-through), and a saturating hysteresis counter decides the
+// label, so it flips only under sustained contrary evidence. New points are withheld (never wall) until
+// they have enough labelled observations. Each part can be switched off for ablations.
+#include <Eigen/Core>
+
+#include "core/config/config.hpp"
+#include "semantics/semantic_class.hpp"
+
+namespace mvp {
+
+struct PointLabelerParams {
+  bool hysteresis = true;
+  int saturation = 5;          // |counter| <= saturation
+  int flip_margin = 2;         // the label turns wall at counter >= +margin, back at <= -margin
+  bool gravity_filter = true;
+  double max_view_elevation_deg = 50.0;  // viewing normal steeper than this above/below the horizon
+  bool depth_band = true;
+  double depth_min_m = 0.5;
+  double depth_max_m = 8.0;
+  bool withholding = true;
+  int withhold_observations = 3;  // labelled observations before a point may be a wall point
+
+  static PointLabelerParams fromConfig(const ConfigNode& node);
+};
+
+// Per map point; a few bytes, kept beside the point.
+struct PointLabelState {
+  int counter = 0;           // wall evidence minus non-wall evidence, saturated
+  int observations = 0;      // observations that passed the filters
+  bool wall = false;         // the hysteresis output (or the last label without hysteresis)
+};
+
+class PointLabeler {
+ public:
+  explicit PointLabeler(const PointLabelerParams& params) : params_(params) {}
+
+  // One labelled observation of a point at `point_w` from a camera at `camera_w` (world, z up);
+  // `viewing_normal_w` is the point's mean viewing direction (unit, point to cameras). Returns whether the
+  // observation was used.
+  bool observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
+               const Eigen::Vector3d& viewing_normal_w, PointLabelState* state) const;
+  bool isWall(const PointLabelState& state) const;
+
+  const PointLabelerParams& params() const { return params_; }
+
+ private:
+  PointLabelerParams params_;
+};
+
+}  // namespace mvp

@@ -1,0 +1,143 @@
+#include "semantics/vertical_wall_fitter.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace mvp {
+namespace {
+
+struct Line2 {
+  Eigen::Vector2d normal;  // unit
+  double distance;         // normal . p = distance
+  double residual(const Eigen::Vector3d& p) const { return normal.dot(p.head<2>()) - distance; }
+};
+
+// Total least squares in the horizontal plane: the line through the centroid along the main axis.
+Line2 fitLine(const std::vector<Eigen::Vector3d>& points, const std::vector<std::size_t>& indices) {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (std::size_t i : indices) centroid += points[i].head<2>();
+  centroid /= static_cast<double>(indices.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (std::size_t i : indices) {
+    const Eigen::Vector2d d = points[i].head<2>() - centroid;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+  const Eigen::Vector2d normal = eigen.eigenvectors().col(0);  // smallest spread
+  return {normal, normal.dot(centroid)};
+}
+
+std::vector<std::size_t> inliersOf(const Line2& line, const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<std::size_t>& candidates, double threshold) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : candidates) {
+    if (std::abs(line.residual(points[i])) < threshold) out.push_back(i);
+  }
+  return out;
+}
+
+// The largest run of inliers along the line without a gap above `max_gap`.
+std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vector<Eigen::Vector3d>& points,
+                                              std::vector<std::size_t> inliers, double max_gap) {
+  const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
+  std::sort(inliers.begin(), inliers.end(), [&](std::size_t a, std::size_t b) {
+    return along.dot(points[a].head<2>()) < along.dot(points[b].head<2>());
+  });
+  std::size_t best_begin = 0, best_end = 0, begin = 0;
+  for (std::size_t k = 1; k <= inliers.size(); ++k) {
+    const bool split = k == inliers.size() ||
+                       along.dot(points[inliers[k]].head<2>() - points[inliers[k - 1]].head<2>()) > max_gap;
+    if (!split) continue;
+    if (k - begin > best_end - best_begin) best_begin = begin, best_end = k;
+    begin = k;
+  }
+  return {inliers.begin() + static_cast<long>(best_begin), inliers.begin() + static_cast<long>(best_end)};
+}
+
+FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t> run,
+                    const Eigen::Vector3d& viewpoint) {
+  Line2 line = fitted;
+  if (line.residual(viewpoint) < 0) line = {-line.normal, -line.distance};  // normal towards the free side
+  const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
+  double s_min = std::numeric_limits<double>::infinity(), s_max = -s_min, squares = 0.0;
+  FittedWall wall;
+  wall.z_min = std::numeric_limits<double>::infinity();
+  wall.z_max = -wall.z_min;
+  for (std::size_t i : run) {
+    const double s = along.dot(points[i].head<2>());
+    s_min = std::min(s_min, s), s_max = std::max(s_max, s);
+    wall.z_min = std::min(wall.z_min, points[i].z()), wall.z_max = std::max(wall.z_max, points[i].z());
+    squares += line.residual(points[i]) * line.residual(points[i]);
+  }
+  const Eigen::Vector2d foot = line.distance * line.normal;
+  wall.plane = VerticalPlane{std::atan2(line.normal.y(), line.normal.x()), line.distance};
+  wall.p0 = foot + s_min * along;
+  wall.p1 = foot + s_max * along;
+  wall.rms_m = std::sqrt(squares / static_cast<double>(run.size()));
+  wall.inliers = std::move(run);
+  return wall;
+}
+
+}  // namespace
+
+WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
+  WallFitParams p;
+  p.inlier_threshold_m = node.getInRange<double>("inlier_threshold_m", p.inlier_threshold_m, 1e-4, 10.0);
+  p.iterations = node.getInRange<int>("iterations", p.iterations, 1, 100000);
+  p.min_inliers = node.getInRange<int>("min_inliers", p.min_inliers, 2, 1000000);
+  p.min_length_m = node.getInRange<double>("min_length_m", p.min_length_m, 0.0, 1000.0);
+  p.max_gap_m = node.getInRange<double>("max_gap_m", p.max_gap_m, 0.0, 1000.0);
+  p.contiguity_check = node.get<bool>("contiguity_check", p.contiguity_check);
+  p.min_sample_separation_m = node.getInRange<double>("min_sample_separation_m", p.min_sample_separation_m, 0.0, 100.0);
+  p.max_walls = node.getInRange<int>("max_walls", p.max_walls, 0, 10000);
+  p.seed = node.get<std::uint64_t>("seed", p.seed);
+  return p;
+}
+
+std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                                         const WallFitParams& params) {
+  std::vector<std::size_t> remaining(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) remaining[i] = i;
+  std::mt19937_64 rng(params.seed);
+  const double t2 = params.inlier_threshold_m * params.inlier_threshold_m;
+  std::vector<FittedWall> walls;
+  while (static_cast<int>(walls.size()) < params.max_walls &&
+         remaining.size() >= static_cast<std::size_t>(std::max(params.min_inliers, 2))) {
+    std::uniform_int_distribution<std::size_t> pick(0, remaining.size() - 1);
+    double best_cost = std::numeric_limits<double>::infinity();
+    Line2 best{};
+    for (int it = 0; it < params.iterations; ++it) {
+      const Eigen::Vector2d a = points[remaining[pick(rng)]].head<2>();
+      const Eigen::Vector2d b = points[remaining[pick(rng)]].head<2>();
+      const Eigen::Vector2d d = b - a;
+      if (d.norm() < params.min_sample_separation_m) continue;
+      const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
+      const Line2 line{n, n.dot(a)};
+      double cost = 0.0;
+      for (std::size_t i : remaining) cost += std::min(line.residual(points[i]) * line.residual(points[i]), t2);
+      if (cost < best_cost) best_cost = cost, best = line;
+    }
+    if (!std::isfinite(best_cost)) break;
+    // Refit on the inliers, then take the contiguous segment and refit on it alone.
+    std::vector<std::size_t> inliers = inliersOf(best, points, remaining, params.inlier_threshold_m);
+    if (inliers.size() < 2) break;
+    const Line2 refined = fitLine(points, inliers);
+    inliers = inliersOf(refined, points, remaining, params.inlier_threshold_m);
+    std::vector<std::size_t> run =
+        params.contiguity_check ? largestContiguousRun(refined, points, inliers, params.max_gap_m) : inliers;
+    if (run.size() < static_cast<std::size_t>(params.min_inliers) || run.size() < 2) break;
+    FittedWall wall = describe(fitLine(points, run), points, run, viewpoint);
+    if ((wall.p1 - wall.p0).norm() < params.min_length_m) break;
+    std::vector<char> used(points.size(), 0);
+    for (std::size_t i : wall.inliers) used[i] = 1;
+    remaining.erase(std::remove_if(remaining.begin(), remaining.end(), [&](std::size_t i) { return used[i]; }),
+                    remaining.end());
+    walls.push_back(std::move(wall));
+  }
+  return walls;
+}
+
+}  // namespace mvp

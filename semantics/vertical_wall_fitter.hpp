@@ -1,0 +1,44 @@
+#pragma once
+// Vertical walls from wall-labelled map points (paper Sec. III-C): in the gravity-aligned frame a wall is
+// a vertical plane, azimuth and distance only, so two points are a minimal sample. Sequential RANSAC with
+// MSAC scoring finds the best plane, which is accepted only as one contiguous wall segment: its inliers
+// are split where they leave a gap along the wall, the largest run is the wall (refitted by least
+// squares), and only its points are removed before the next search, so two collinear walls separated by
+// a door or a gap come out as two walls.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/variables/vertical_plane.hpp"
+
+namespace mvp {
+
+struct WallFitParams {
+  double inlier_threshold_m = 0.05;  // MSAC threshold on the distance to the plane
+  int iterations = 300;              // hypotheses per wall
+  int min_inliers = 20;              // points of one contiguous segment
+  double min_length_m = 1.0;         // extent of the segment along the wall
+  double max_gap_m = 0.6;            // a larger gap between consecutive inliers splits the segment
+  bool contiguity_check = true;      // off: all inliers form the wall, whatever their gaps
+  double min_sample_separation_m = 0.3;  // two-point samples closer than this define no direction
+  int max_walls = 12;
+  std::uint64_t seed = 1;
+
+  static WallFitParams fromConfig(const ConfigNode& node);
+};
+
+struct FittedWall {
+  VerticalPlane plane;            // normal points towards the viewpoint the fit was given
+  Eigen::Vector2d p0, p1;         // segment ends in the plane, horizontal coordinates
+  double z_min = 0.0, z_max = 0.0;
+  std::vector<std::size_t> inliers;  // indices into the fitted points
+  double rms_m = 0.0;
+};
+
+// `points`: wall-labelled points, world frame with z up. `viewpoint`: a position on the free side of the
+// walls (the keyframe's camera), used to orient normals.
+std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                                         const WallFitParams& params);
+
+}  // namespace mvp

@@ -1,0 +1,131 @@
+#include "semantics/wall_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mvp {
+namespace {
+
+double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+Eigen::Vector2d horizontalNormal(const VerticalPlane& plane) { return plane.normal().head<2>(); }
+
+// Interval of a segment along the direction `along`.
+std::pair<double, double> interval(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& along) {
+  const double a = along.dot(p0), b = along.dot(p1);
+  return {std::min(a, b), std::max(a, b)};
+}
+
+}  // namespace
+
+const char* toString(WallState state) { return state == WallState::Confirmed ? "confirmed" : "tentative"; }
+
+WallTrackParams WallTrackParams::fromConfig(const ConfigNode& node) {
+  WallTrackParams p;
+  p.angle_tolerance_deg = node.getInRange<double>("angle_tolerance_deg", p.angle_tolerance_deg, 0.0, 90.0);
+  p.distance_tolerance_m = node.getInRange<double>("distance_tolerance_m", p.distance_tolerance_m, 0.0, 100.0);
+  p.extent_gap_m = node.getInRange<double>("extent_gap_m", p.extent_gap_m, 0.0, 100.0);
+  p.confirm_fits = node.getInRange<int>("confirm_fits", p.confirm_fits, 1, 10000);
+  p.drop_after_keyframes = node.getInRange<int>("drop_after_keyframes", p.drop_after_keyframes, 1, 1000000);
+  return p;
+}
+
+bool WallTracker::sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                           const TrackedWall& wall) const {
+  if (std::abs(wrapAngle(plane.azimuth - wall.plane.azimuth)) > params_.angle_tolerance_deg * M_PI / 180.0) {
+    return false;
+  }
+  const Eigen::Vector2d mid = 0.5 * (p0 + p1);
+  if (std::abs(horizontalNormal(wall.plane).dot(mid) - wall.plane.distance) > params_.distance_tolerance_m) return false;
+  const Eigen::Vector2d n = horizontalNormal(wall.plane);
+  const Eigen::Vector2d along(-n.y(), n.x());
+  const auto [a0, a1] = interval(p0, p1, along);
+  const auto [b0, b1] = interval(wall.p0, wall.p1, along);
+  return std::max(a0, b0) - std::min(a1, b1) <= params_.extent_gap_m;
+}
+
+// `other`'s fits join `into`: the better-supported plane wins, extents are united on it.
+void WallTracker::absorb(TrackedWall* into, TrackedWall&& other) const {
+  if (other.best_inliers > into->best_inliers) {
+    into->plane = other.plane;
+    into->best_inliers = other.best_inliers;
+  }
+  const Eigen::Vector2d n = horizontalNormal(into->plane);
+  const Eigen::Vector2d along(-n.y(), n.x());
+  const auto [a0, a1] = interval(into->p0, into->p1, along);
+  const auto [b0, b1] = interval(other.p0, other.p1, along);
+  const Eigen::Vector2d foot = into->plane.distance * n;
+  into->p0 = foot + std::min(a0, b0) * along;
+  into->p1 = foot + std::max(a1, b1) * along;
+  for (WallMeasurement& m : other.measurements) {
+    const auto same = std::find_if(into->measurements.begin(), into->measurements.end(),
+                                   [&](const WallMeasurement& k) { return k.keyframe == m.keyframe; });
+    if (same == into->measurements.end()) into->measurements.push_back(m);
+    else if (m.inliers > same->inliers) *same = m;
+  }
+  std::sort(into->measurements.begin(), into->measurements.end(),
+            [](const WallMeasurement& a, const WallMeasurement& b) { return a.keyframe < b.keyframe; });
+  into->last_keyframe = std::max(into->last_keyframe, other.last_keyframe);
+  into->last_update = std::max(into->last_update, other.last_update);
+  if (other.state == WallState::Confirmed ||
+      static_cast<int>(into->measurements.size()) >= params_.confirm_fits) {
+    into->state = WallState::Confirmed;
+  }
+}
+
+void WallTracker::mergeDuplicates() {
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    for (std::size_t j = i + 1; j < walls_.size();) {
+      if (sameWall(walls_[j].plane, walls_[j].p0, walls_[j].p1, walls_[i])) {
+        absorb(&walls_[i], std::move(walls_[j]));
+        walls_.erase(walls_.begin() + static_cast<long>(j));
+      } else {
+        ++j;
+      }
+    }
+  }
+}
+
+void WallTracker::update(std::uint64_t keyframe, const SE3& T_world_body, const std::vector<FittedWall>& fits) {
+  ++keyframes_seen_;
+  const Eigen::Matrix3d R = T_world_body.rotation();
+  for (const FittedWall& fit : fits) {
+    TrackedWall seen;
+    seen.plane = fit.plane;
+    seen.p0 = fit.p0;
+    seen.p1 = fit.p1;
+    seen.best_inliers = static_cast<int>(fit.inliers.size());
+    seen.last_keyframe = keyframe;
+    seen.last_update = keyframes_seen_;
+    const Eigen::Vector3d n_w = fit.plane.normal();
+    seen.measurements.push_back(
+        {keyframe, R.transpose() * n_w, fit.plane.distance - n_w.dot(T_world_body.translation()), seen.best_inliers});
+    const auto known = std::find_if(walls_.begin(), walls_.end(),
+                                    [&](const TrackedWall& w) { return sameWall(fit.plane, fit.p0, fit.p1, w); });
+    if (known != walls_.end()) {
+      absorb(&*known, std::move(seen));
+    } else {
+      seen.id = next_id_++;
+      seen.state = params_.confirm_fits <= 1 ? WallState::Confirmed : WallState::Tentative;
+      walls_.push_back(std::move(seen));
+    }
+  }
+  mergeDuplicates();
+  walls_.erase(std::remove_if(walls_.begin(), walls_.end(),
+                              [&](const TrackedWall& w) {
+                                return w.state == WallState::Tentative &&
+                                       keyframes_seen_ - w.last_update >=
+                                           static_cast<std::uint64_t>(params_.drop_after_keyframes);
+                              }),
+               walls_.end());
+}
+
+std::vector<const TrackedWall*> WallTracker::confirmed() const {
+  std::vector<const TrackedWall*> out;
+  for (const TrackedWall& w : walls_) {
+    if (w.state == WallState::Confirmed) out.push_back(&w);
+  }
+  return out;
+}
+
+}  // namespace mvp

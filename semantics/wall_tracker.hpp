@@ -1,0 +1,74 @@
+#pragma once
+// Walls across keyframes (paper Sec. III-C): a wall fitted at a keyframe either re-fits a known wall
+// (same facing, same plane within tolerances, overlapping or nearly touching extent) or starts a new,
+// tentative one. A wall is confirmed once it has been re-fitted consistently at enough keyframes;
+// confirmed walls are the detected walls W_s handed to the association. Each observing keyframe keeps
+// the wall as it measured it in its own frame, for the plane-projection factor. Tentative walls that stop
+// being re-fitted are dropped; walls that grow into each other are merged.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/geometry/se3.hpp"
+#include "semantics/vertical_wall_fitter.hpp"
+
+namespace mvp {
+
+struct WallTrackParams {
+  double angle_tolerance_deg = 5.0;
+  double distance_tolerance_m = 0.15;  // between the planes, at the new fit's midpoint
+  double extent_gap_m = 1.0;           // largest gap along the wall between the extents of one wall
+  int confirm_fits = 3;                // keyframes that re-fit a wall before it is confirmed
+  int drop_after_keyframes = 10;       // a tentative wall not re-fitted for this many keyframes is dropped
+
+  static WallTrackParams fromConfig(const ConfigNode& node);
+};
+
+enum class WallState { Tentative, Confirmed };
+
+// The wall as one keyframe fitted it: n_b . p_b = d_b in the keyframe (body) frame.
+struct WallMeasurement {
+  std::uint64_t keyframe = 0;
+  Eigen::Vector3d normal_body = Eigen::Vector3d::UnitX();
+  double distance_body = 0.0;
+  int inliers = 0;
+};
+
+struct TrackedWall {
+  int id = 0;
+  WallState state = WallState::Tentative;
+  VerticalPlane plane;     // world; from the best-supported fit
+  Eigen::Vector2d p0, p1;  // extent in the world, on the plane
+  int best_inliers = 0;
+  std::vector<WallMeasurement> measurements;  // one per observing keyframe, in keyframe order
+  std::uint64_t last_keyframe = 0;
+  std::uint64_t last_update = 0;  // index of the update() call that last re-fitted it
+};
+
+class WallTracker {
+ public:
+  explicit WallTracker(const WallTrackParams& params) : params_(params) {}
+
+  // The walls fitted (world frame) at keyframe `keyframe`, whose body pose is `T_world_body`. Keyframe ids
+  // must increase.
+  void update(std::uint64_t keyframe, const SE3& T_world_body, const std::vector<FittedWall>& fits);
+
+  const std::vector<TrackedWall>& walls() const { return walls_; }
+  std::vector<const TrackedWall*> confirmed() const;
+
+ private:
+  bool sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                const TrackedWall& wall) const;
+  void absorb(TrackedWall* into, TrackedWall&& other) const;
+  void mergeDuplicates();
+
+  WallTrackParams params_;
+  std::vector<TrackedWall> walls_;
+  std::uint64_t keyframes_seen_ = 0;
+  int next_id_ = 0;
+};
+
+const char* toString(WallState state);
+
+}  // namespace mvp

@@ -1,0 +1,94 @@
+#include "semantics/vertical_wall_fitter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace mvp {
+namespace {
+
+// Points on the vertical wall from `a` to `b` (horizontal ends), 0.2-2.8 m high, with Gaussian noise
+// along the normal.
+void addWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int count, double noise, std::mt19937& rng,
+             std::vector<Eigen::Vector3d>* points) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, noise);
+  const Eigen::Vector2d d = (b - a).normalized(), n(-d.y(), d.x());
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector2d p = a + u(rng) * (b - a) + g(rng) * n;
+    points->emplace_back(p.x(), p.y(), 0.2 + 2.6 * u(rng));
+  }
+}
+
+void addClutter(int count, std::mt19937& rng, std::vector<Eigen::Vector3d>* points) {
+  std::uniform_real_distribution<double> x(-1.0, 9.0), y(-1.0, 7.0), z(0.0, 3.0);
+  for (int i = 0; i < count; ++i) points->emplace_back(x(rng), y(rng), z(rng));
+}
+
+const FittedWall* wallNear(const std::vector<FittedWall>& walls, double azimuth, double distance) {
+  for (const FittedWall& w : walls) {
+    if (std::abs(std::remainder(w.plane.azimuth - azimuth, 2 * M_PI)) < 0.01 && std::abs(w.plane.distance - distance) < 0.03) {
+      return &w;
+    }
+  }
+  return nullptr;
+}
+
+TEST(VerticalWallFitter, RecoversTwoWallsAmongOutliers) {
+  std::mt19937 rng(4);
+  std::vector<Eigen::Vector3d> points;
+  addWall({0, 0}, {8, 0}, 150, 0.02, rng, &points);   // y = 0, seen from y > 0
+  addWall({8, 0}, {8, 6}, 120, 0.02, rng, &points);   // x = 8, seen from x < 8
+  addClutter(120, rng, &points);                       // ~30% outliers
+  const auto walls = fitVerticalWalls(points, {4, 3, 1.3}, WallFitParams{});
+  ASSERT_GE(walls.size(), 2u);
+  // Normals point at the viewpoint: +y for the first wall (n.p = 0), -x for the second (n.p = -8).
+  const FittedWall* south = wallNear(walls, M_PI / 2, 0.0);
+  const FittedWall* east = wallNear(walls, M_PI, -8.0);
+  ASSERT_NE(south, nullptr);
+  ASSERT_NE(east, nullptr);
+  EXPECT_LT(south->rms_m, 0.03);
+  EXPECT_NEAR((south->p1 - south->p0).norm(), 8.0, 0.3);
+  EXPECT_NEAR((east->p1 - east->p0).norm(), 6.0, 0.3);
+  EXPECT_GE(south->inliers.size(), 130u);
+  EXPECT_GT(south->z_max - south->z_min, 2.0);
+}
+
+TEST(VerticalWallFitter, ContiguityCheckSplitsCollinearWallsSeparatedByAGap) {
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector3d> points;
+  addWall({0, 0}, {3, 0}, 80, 0.01, rng, &points);
+  addWall({5, 0}, {9, 0}, 100, 0.01, rng, &points);  // a 2 m door between them
+  const auto split = fitVerticalWalls(points, {4, 3, 1.3}, WallFitParams{});
+  ASSERT_EQ(split.size(), 2u);
+  for (const FittedWall& w : split) EXPECT_LT((w.p1 - w.p0).norm(), 4.2);
+
+  WallFitParams no_check;
+  no_check.contiguity_check = false;
+  const auto joined = fitVerticalWalls(points, {4, 3, 1.3}, no_check);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_NEAR((joined[0].p1 - joined[0].p0).norm(), 9.0, 0.2);
+}
+
+TEST(VerticalWallFitter, ScatteredPointsOnALineAreNoWall) {
+  // 30 points spread one every 0.8 m along a line: never a contiguous segment of 20.
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 30; ++i) points.emplace_back(0.8 * i, 0.0, 1.0 + 0.02 * i);
+  EXPECT_TRUE(fitVerticalWalls(points, {0, 3, 1.3}, WallFitParams{}).empty());
+  EXPECT_TRUE(fitVerticalWalls({}, {0, 3, 1.3}, WallFitParams{}).empty());
+}
+
+TEST(VerticalWallFitter, SameSeedSameWalls) {
+  std::mt19937 rng(6);
+  std::vector<Eigen::Vector3d> points;
+  addWall({0, 0}, {8, 0}, 100, 0.02, rng, &points);
+  addClutter(60, rng, &points);
+  const auto a = fitVerticalWalls(points, {4, 3, 1.3}, WallFitParams{});
+  const auto b = fitVerticalWalls(points, {4, 3, 1.3}, WallFitParams{});
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].inliers, b[i].inliers);
+}
+
+}  // namespace
+}  // namespace mvp

@@ -1,0 +1,81 @@
+#include "semantics/wall_tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace mvp {
+namespace {
+
+FittedWall fit(double azimuth, double distance, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, int inliers) {
+  FittedWall w;
+  w.plane = VerticalPlane{azimuth, distance};
+  w.p0 = p0;
+  w.p1 = p1;
+  w.inliers.resize(static_cast<std::size_t>(inliers));
+  return w;
+}
+
+SE3 poseAt(double x, double y, double yaw) {
+  return SE3(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())), Eigen::Vector3d(x, y, 1.3));
+}
+
+TEST(WallTracker, ConfirmsAWallRefittedAtThreeKeyframes) {
+  WallTracker tracker{WallTrackParams{}};
+  // The wall y = 0 facing +y (azimuth pi/2, distance 0), seen growing as the camera walks along it.
+  tracker.update(1, poseAt(1, 2, 0), {fit(M_PI / 2, 0.0, {0, 0}, {2, 0}, 30)});
+  ASSERT_EQ(tracker.walls().size(), 1u);
+  EXPECT_EQ(tracker.walls()[0].state, WallState::Tentative);
+  tracker.update(2, poseAt(2, 2, 0.1), {fit(M_PI / 2 + 0.01, 0.03, {1, 0}, {3.5, 0}, 40)});
+  EXPECT_TRUE(tracker.confirmed().empty());
+  tracker.update(3, poseAt(3, 2, 0.2), {fit(M_PI / 2 - 0.01, -0.02, {3, 0}, {5, 0}, 35)});
+  ASSERT_EQ(tracker.confirmed().size(), 1u);
+  const TrackedWall& wall = *tracker.confirmed()[0];
+  EXPECT_EQ(wall.measurements.size(), 3u);
+  EXPECT_NEAR(wall.plane.azimuth, M_PI / 2 + 0.01, 1e-12);  // the best-supported fit (40 inliers)
+  EXPECT_NEAR(std::min(wall.p0.x(), wall.p1.x()), 0.0, 0.05);
+  EXPECT_NEAR(std::max(wall.p0.x(), wall.p1.x()), 5.0, 0.05);
+}
+
+TEST(WallTracker, KeepsEachKeyframesMeasurementInItsOwnFrame) {
+  WallTracker tracker{WallTrackParams{}};
+  const SE3 pose = poseAt(2, 3, 0.7);
+  tracker.update(7, pose, {fit(M_PI / 2, 0.0, {0, 0}, {4, 0}, 30)});
+  const WallMeasurement& m = tracker.walls()[0].measurements[0];
+  EXPECT_EQ(m.keyframe, 7u);
+  // Carried back to the world with the keyframe pose it is the fitted wall: n_w = R n_b, d_w = d_b + n_w . t.
+  const Eigen::Vector3d n_w = pose.rotation() * m.normal_body;
+  EXPECT_NEAR(n_w.x(), 0.0, 1e-12);
+  EXPECT_NEAR(n_w.y(), 1.0, 1e-12);
+  EXPECT_NEAR(m.distance_body + n_w.dot(pose.translation()), 0.0, 1e-12);
+  EXPECT_NEAR(m.distance_body, -3.0, 1e-12);  // the keyframe is 3 m in front of the wall
+}
+
+TEST(WallTracker, DropsTentativeWallsNoLongerRefittedAndKeepsFacingsApart) {
+  WallTrackParams params;
+  params.drop_after_keyframes = 2;
+  WallTracker tracker(params);
+  // Two faces of one 0.2 m thick wall: opposite normals, never the same wall.
+  tracker.update(1, poseAt(0, 0, 0), {fit(M_PI / 2, 0.0, {0, 0}, {3, 0}, 30), fit(-M_PI / 2, 0.2, {0, -0.2}, {3, -0.2}, 30)});
+  EXPECT_EQ(tracker.walls().size(), 2u);
+  tracker.update(2, poseAt(0, 0, 0), {fit(M_PI / 2, 0.0, {0, 0}, {3, 0}, 30)});
+  tracker.update(3, poseAt(0, 0, 0), {});
+  ASSERT_EQ(tracker.walls().size(), 1u);  // the back face was fitted once, two keyframes ago
+  EXPECT_NEAR(tracker.walls()[0].plane.azimuth, M_PI / 2, 1e-12);
+}
+
+TEST(WallTracker, MergesWallsThatGrowIntoEachOther) {
+  WallTracker tracker{WallTrackParams{}};
+  tracker.update(1, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0}, {2, 1}, 30), fit(0.0, 2.0, {2, 3.5}, {2, 4.5}, 30)});
+  ASSERT_EQ(tracker.walls().size(), 2u);  // 2.5 m apart along the wall
+  tracker.update(2, poseAt(0, 0, 0), {fit(0.0, 2.01, {2, 0.5}, {2, 4}, 50)});
+  ASSERT_EQ(tracker.walls().size(), 1u);
+  const TrackedWall& wall = tracker.walls()[0];
+  EXPECT_NEAR(std::min(wall.p0.y(), wall.p1.y()), 0.0, 1e-9);
+  EXPECT_NEAR(std::max(wall.p0.y(), wall.p1.y()), 4.5, 1e-9);
+  EXPECT_EQ(wall.measurements.size(), 2u);  // keyframes 1 and 2, each once
+}
+
+}  // namespace
+}  // namespace mvp

@@ -1,0 +1,44 @@
+#include "semantics/walls_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "eval/wall_file.hpp"
+#include "tests/support/shared_data.hpp"
+
+namespace mvp {
+namespace {
+
+TEST(WallsJson, WritesWhatTheEvaluationReads) {
+  WallTrackParams params;
+  params.confirm_fits = 2;
+  WallTracker tracker(params);
+  FittedWall w;
+  w.plane = VerticalPlane{M_PI / 2, 0.0};
+  w.p0 = {0, 0};
+  w.p1 = {4, 0};
+  w.inliers.resize(30);
+  tracker.update(3, SE3(), {w});
+  tracker.update(5, SE3(), {w});
+  FittedWall other = w;
+  other.plane = VerticalPlane{0.0, 6.0};
+  other.p0 = {6, 0};
+  other.p1 = {6, 2};
+  tracker.update(6, SE3(), {other});
+  const std::string path = test::scratchDir() + "/walls.json";
+  writeWallsJson(path, tracker.walls());
+
+  const auto walls = eval::readWallFile(path, eval::WallFileKind::kDetected);
+  ASSERT_EQ(walls.size(), 2u);
+  EXPECT_EQ(walls[0].state, "confirmed");
+  EXPECT_EQ(walls[1].state, "tentative");
+  EXPECT_NEAR(walls[0].face.normal.y(), 1.0, 1e-12);
+  EXPECT_NEAR(std::max(walls[0].face.p0.x(), walls[0].face.p1.x()), 4.0, 1e-12);
+  EXPECT_NEAR(std::min(walls[0].face.p0.x(), walls[0].face.p1.x()), 0.0, 1e-12);
+  EXPECT_FALSE(walls[0].plan_face.has_value());
+  EXPECT_EQ(wallsJson(tracker.walls())["walls"][0]["observers"], nlohmann::json({3, 5}));
+}
+
+}  // namespace
+}  // namespace mvp

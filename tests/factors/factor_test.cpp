@@ -10,7 +10,7 @@ namespace {
 TEST(FactorRegistry, HoldsEveryBuiltInPlugin) {
   for (const char* name : {"reprojection", "imu_preintegration", "bias_random_walk", "plane_projection",
                            "plane_alignment", "relative_4dof", "plan_prior", "pose_prior", "pose_prior_4dof",
-                           "imu_gravity_scale"}) {
+                           "imu_gravity_scale", "bias_prior"}) {
     EXPECT_TRUE(FactorRegistry::instance().contains(name)) << name;
   }
 }

@@ -10,7 +10,7 @@ std::vector<BatchJob> expandSuite(const std::vector<std::string>& scenarios, con
   std::vector<BatchJob> jobs;
   for (const std::string& scenario : scenarios) {
     for (std::uint64_t seed : seeds) {
-      for (const std::string& config : configs) jobs.push_back({scenario, config, seed});
+      for (const std::string& config : configs) jobs.push_back({scenario, config, seed, {}});
     }
   }
   return jobs;
@@ -25,7 +25,10 @@ std::string safeLabel(const std::string& name_or_path) {
   return label.empty() ? "_" : label;
 }
 
-std::string datasetKey(const BatchJob& job) { return safeLabel(job.scenario) + "-seed" + std::to_string(job.seed); }
+std::string datasetKey(const BatchJob& job) {
+  const std::string hash = job.fingerprint.empty() ? "" : "-" + job.fingerprint;
+  return safeLabel(job.scenario) + hash + "-seed" + std::to_string(job.seed);
+}
 
 std::string runKey(const BatchJob& job) {
   return safeLabel(job.scenario) + "/" + safeLabel(job.config) + "/seed" + std::to_string(job.seed);

@@ -10,6 +10,9 @@ struct BatchJob {
   std::string scenario;  // a scenario name or file, as the renderer understands it
   std::string config;    // a pipeline YAML path
   std::uint64_t seed = 0;
+  // Short hash (hex digits) of what the dataset is made from (scenario content, overrides), so that a
+  // changed scenario gets a new cache folder instead of a stale dataset. Empty: the key has no hash.
+  std::string fingerprint;
 };
 
 // Every scenario x config x seed, scenario-major (so a dataset's runs are next to each other).
@@ -19,7 +22,8 @@ std::vector<BatchJob> expandSuite(const std::vector<std::string>& scenarios, con
 // File-name-safe labels: the stem of a path ("configs/ablations/no_plan.yaml" -> "no_plan"), with any
 // character other than [A-Za-z0-9._-] replaced by '_'.
 std::string safeLabel(const std::string& name_or_path);
-// "<scenario>-seed<N>": the cached dataset's folder name (the configuration does not change the data).
+// "<scenario>-<fingerprint>-seed<N>" ("<scenario>-seed<N>" without a fingerprint): the cached dataset's
+// folder name (the configuration does not change the data).
 std::string datasetKey(const BatchJob& job);
 // "<scenario>/<config>/seed<N>": the run's folder below the batch's runs/ folder.
 std::string runKey(const BatchJob& job);

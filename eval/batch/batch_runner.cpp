@@ -33,9 +33,9 @@ class DatasetLocks {
 };
 
 // Renders into a temporary folder and renames it into place when done: an interrupted render leaves only
-// the temporary, which the next attempt clears.
-void ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
-  if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return;
+// the temporary, which the next attempt clears. Returns whether it rendered.
+bool ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
+  if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return false;
   const fs::path partial = dataset_dir + ".partial";
   fs::remove_all(partial);
   fs::remove_all(dataset_dir);  // a folder without the marker is an unfinished render
@@ -43,27 +43,35 @@ void ensureDataset(const BatchJob& job, const std::string& dataset_dir, const Re
   render(job.scenario, job.seed, partial.string());
   std::ofstream(partial / kDatasetCompleteMarker) << job.scenario << " seed " << job.seed << "\n";
   fs::rename(partial, dataset_dir);
+  return true;
 }
 
-void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, DatasetLocks& locks) {
+void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, const EvaluationRequest& evaluation,
+            DatasetLocks& locks) {
   const fs::path report_path = fs::path(result.run_dir) / "report.json";
   if (fs::exists(report_path)) {
-    result.report = readJsonFile(report_path.string());
-    result.reused = true;
-    return;
+    nlohmann::json report = readJsonFile(report_path.string());
+    // A report made from another dataset (the scenario changed since) is redone, not reused.
+    const nlohmann::json::json_pointer made_from("/job/dataset");
+    if (report.contains(made_from) && report.at(made_from) == datasetKey(result.job)) {
+      result.report = std::move(report);
+      result.reused = true;
+      return;
+    }
   }
   {
     const std::lock_guard<std::mutex> guard(locks.of(result.dataset_dir));
-    ensureDataset(result.job, result.dataset_dir, render);
+    result.rendered = ensureDataset(result.job, result.dataset_dir, render);
   }
   fs::remove_all(result.run_dir);  // leftovers of an interrupted run
   fs::create_directories(result.run_dir);
   run(result.job.config, result.dataset_dir, result.run_dir);
-  EvaluationRequest request;
+  EvaluationRequest request = evaluation;
   request.dataset_dir = result.dataset_dir;
   request.run_dir = result.run_dir;
   nlohmann::json report = reportJson(evaluateRun(request));
-  report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed}};
+  report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed},
+                   {"dataset", datasetKey(result.job)}};
   writeJsonFile(report_path.string(), report);  // last: its presence means the job is finished
   result.report = std::move(report);
 }
@@ -85,7 +93,7 @@ std::vector<BatchResult> runBatch(const std::vector<BatchJob>& jobs, const Rende
   const auto worker = [&] {
     for (std::size_t i = next++; i < results.size(); i = next++) {
       try {
-        runJob(results[i], render, run, locks);
+        runJob(results[i], render, run, options.evaluation, locks);
       } catch (const std::exception& e) {  // mvp::Error, or a filesystem error of the cache
         results[i].error = e.what();
         results[i].report = nullptr;

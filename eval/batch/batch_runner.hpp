@@ -2,7 +2,8 @@
 // Runs a list of batch jobs: renders each (scenario, seed) dataset once into a cache folder (normally
 // outside the repository), runs each configuration on it, evaluates the run as `mvp_slam eval` does and
 // keeps report.json beside it. Resumable: a dataset whose folder is complete and a run whose report.json
-// exists are reused, so a batch killed halfway redoes only the unfinished jobs. Jobs run on several
+// exists (made from the same dataset key) are reused, so a batch killed halfway redoes only the unfinished
+// jobs, and a changed scenario (new fingerprint, new key) is rendered and run again. Jobs run on several
 // worker threads; a dataset needed by two jobs at once is rendered by one of them while the other waits.
 //
 // The renderer and the runner are callbacks, so the simulator (and, in tests, a fake) plugs in here.
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "eval/batch/batch_job.hpp"
+#include "eval/run_evaluation.hpp"
 
 namespace mvp::eval {
 
@@ -25,6 +27,8 @@ struct BatchOptions {
   std::string out_dir;    // runs/<scenario>/<config>/seed<N>/ below it
   std::string cache_dir;  // rendered datasets, <scenario>-seed<N>/
   std::size_t workers = 2;
+  // How each run is scored (estimate frame, rules); its dataset and run folders are filled in per job.
+  EvaluationRequest evaluation;
 };
 
 struct BatchResult {
@@ -33,6 +37,7 @@ struct BatchResult {
   std::string run_dir;
   nlohmann::json report;  // report.json; null when the job failed
   bool reused = false;    // report.json was already there
+  bool rendered = false;  // this job rendered its dataset (no complete one was cached)
   std::string error;      // the failure's one-line message; empty on success
 };
 

@@ -46,9 +46,17 @@ struct Fakes {
   }
 };
 
+BatchOptions optionsIn(const std::string& root, std::size_t workers) {
+  BatchOptions options;
+  options.out_dir = root + "/out";
+  options.cache_dir = root + "/cache";
+  options.workers = workers;
+  return options;
+}
+
 TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   const std::string root = mvp::test::scratchDir();
-  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const BatchOptions options = optionsIn(root, 2);
   const auto jobs = expandSuite({"short", "long"}, {"offset_10.yaml", "offset_50.yaml"}, {1, 2});
   ASSERT_EQ(jobs.size(), 8u);
   Fakes fakes;
@@ -63,6 +71,9 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
     EXPECT_TRUE(fs::exists(result.run_dir + "/report.json"));
   }
   EXPECT_TRUE(fs::exists(root + "/cache/short-seed1/.complete"));
+  int rendered = 0;
+  for (const BatchResult& result : results) rendered += result.rendered ? 1 : 0;
+  EXPECT_EQ(rendered, 4);
 
   // Interrupted: two runs were killed before writing report.json (short/seed2/offset_50 and
   // long/seed2/offset_50), and the render of long-seed2 never finished.
@@ -79,6 +90,8 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   int reused = 0;
   for (const BatchResult& r : resumed) reused += r.reused ? 1 : 0;
   EXPECT_EQ(reused, 6);
+  EXPECT_TRUE(resumed[7].rendered);  // the job that needed long-seed2 first
+  EXPECT_EQ(resumed[7].report["job"]["dataset"], "long-seed2");
 
   writeBatchTables(resumed, options.out_dir);
   const nlohmann::json tables = readJsonFile(options.out_dir + "/tables.json");
@@ -96,7 +109,7 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
 
 TEST(BatchRunner, AFailingJobIsReportedAndRetriedLater) {
   const std::string root = mvp::test::scratchDir();
-  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const BatchOptions options = optionsIn(root, 2);
   const auto jobs = expandSuite({"short"}, {"offset_20.yaml", "broken.yaml"}, {7});
   Fakes fakes;
   const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
@@ -112,10 +125,42 @@ TEST(BatchRunner, AFailingJobIsReportedAndRetriedLater) {
   EXPECT_TRUE(tables["means"][1]["coverage"].is_null());
 }
 
+TEST(BatchRunner, AChangedScenarioIsRenderedAndRunAgain) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options = optionsIn(root, 1);
+  std::vector<BatchJob> jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  jobs[0].fingerprint = "0000aaaa";
+  Fakes fakes;
+  runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  jobs[0].fingerprint = "1111bbbb";
+  Fakes again;
+  const auto results = runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.renders.load(), 1);
+  EXPECT_EQ(again.runs.load(), 1);
+  EXPECT_FALSE(results[0].reused);
+  EXPECT_EQ(results[0].report["job"]["dataset"], "short-1111bbbb-seed1");
+  EXPECT_TRUE(fs::exists(root + "/cache/short-0000aaaa-seed1/.complete"));  // the old one is left alone
+}
+
+TEST(BatchRunner, ScoresWithTheGivenRules) {
+  const std::string root = mvp::test::scratchDir();
+  BatchOptions options = optionsIn(root, 1);
+  options.evaluation.rules.skip_s = 2.0;
+  Fakes fakes;
+  const auto jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  ASSERT_TRUE(results[0].error.empty()) << results[0].error;
+  EXPECT_EQ(results[0].report["rules"]["skipped_head_s"], 2.0);
+}
+
 TEST(BatchJob, KeysAreFileNameSafe) {
-  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3};
+  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3, {}};
   EXPECT_EQ(datasetKey(job), "two_rooms-seed3");
   EXPECT_EQ(runKey(job), "two_rooms/no_plan/seed3");
+  BatchJob hashed = job;
+  hashed.fingerprint = "0123abcd";
+  EXPECT_EQ(datasetKey(hashed), "two_rooms-0123abcd-seed3");
+  EXPECT_EQ(runKey(hashed), "two_rooms/no_plan/seed3");  // the runs' folders do not depend on it
 }
 
 }  // namespace

@@ -1,30 +1,12 @@
 // `mvp_slam simulate`: renders a synthetic sequence of a scenario into a dataset folder.
-#include <filesystem>
 #include <optional>
 
 #include "sim/contact_sheet.hpp"
 #include "sim/simulation.hpp"
+#include "tools/builtin_scenarios.hpp"
 #include "tools/commands.hpp"
 
-namespace fs = std::filesystem;
-
 namespace mvp::tools {
-namespace {
-
-// Built-in scenario names are looked up in ./configs/scenarios, then beside the program's source tree
-// (build/bin/mvp_slam -> configs/scenarios).
-std::string builtinScenarioDir() {
-  std::error_code ec;
-  if (fs::is_directory("configs/scenarios", ec)) return "configs/scenarios";
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path candidate = exe.parent_path().parent_path().parent_path() / "configs" / "scenarios";
-    if (fs::is_directory(candidate, ec)) return candidate.string();
-  }
-  return "configs/scenarios";
-}
-
-}  // namespace
 
 Command addSimulateCommand(CLI::App& app) {
   auto* command = app.add_subcommand("simulate", "render a synthetic sequence to a dataset folder");

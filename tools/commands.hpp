@@ -2,7 +2,6 @@
 // Each subcommand of `mvp_slam` adds itself to the app and returns the action to run when it is chosen.
 #include <CLI/CLI.hpp>
 #include <functional>
-#include <vector>
 
 namespace mvp::tools {
 
@@ -19,7 +18,6 @@ Command addPlotCommand(CLI::App& app);
 Command addSimulateCommand(CLI::App& app);
 Command addConvertCommand(CLI::App& app);
 Command addSubmitCommand(CLI::App& app);
-// Subcommands whose capability lands in a later issue: they parse their arguments and say so.
-std::vector<Command> addPendingCommands(CLI::App& app);
+Command addAblateCommand(CLI::App& app);
 
 }  // namespace mvp::tools

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <vector>
 
 #include "core/error.hpp"
 #include "tools/commands.hpp"
@@ -20,8 +21,8 @@ int main(int argc, char** argv) {
                                             mvp::tools::addSimulateCommand(app),
                                             mvp::tools::addEvalCommand(app), mvp::tools::addPlotCommand(app),
                                             mvp::tools::addFloorplanCommand(app),
-                                            mvp::tools::addConvertCommand(app), mvp::tools::addSubmitCommand(app)};
-  for (auto& pending : mvp::tools::addPendingCommands(app)) commands.push_back(pending);
+                                            mvp::tools::addConvertCommand(app), mvp::tools::addSubmitCommand(app),
+                                            mvp::tools::addAblateCommand(app)};
 
   try {
     app.parse(argc, argv);

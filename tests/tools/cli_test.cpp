@@ -1,43 +1,27 @@
 // The command line as a user meets it: help, list, one-line errors with non-zero exits.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <sys/wait.h>
 
 #include "tests/support/hilti_bag.hpp"
+#include "tests/support/run_cli.hpp"
 #include "tests/support/shared_data.hpp"
 #include "tests/support/synthetic_dataset.hpp"
 
 namespace mvp {
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result runCli(const std::string& arguments) {
-  const std::string command = std::string(MVP_BINARY_DIR) + "/bin/mvp_slam " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (pipe && fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::size_t lineCount(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+using test::lineCount;
+using test::runCli;
+using Result = test::CliResult;
 
 const std::string kConfig = std::string(MVP_SOURCE_DIR) + "/configs/dead_reckoning.yaml";
 
 TEST(Cli, HelpListsTheSubcommands) {
   const Result result = runCli("--help");
   EXPECT_EQ(result.exit_code, 0);
-  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list"}) {
+  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "ablate"}) {
     EXPECT_NE(result.output.find(std::string("  ") + name), std::string::npos) << name << "\n" << result.output;
   }
   for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "convert", "submit", "ablate"}) {
@@ -51,25 +35,6 @@ TEST(Cli, ListPrintsTheRegisteredModules) {
   for (const char* name : {"asl_source", "imu_dead_reckoning", "trajectory_sink"}) {
     EXPECT_NE(result.output.find(name), std::string::npos) << result.output;
   }
-}
-
-// Every subcommand whose capability has not landed says so on one line and exits non-zero.
-TEST(Cli, PendingSubcommandsSaySoAndFail) {
-  const std::string help = runCli("--help").output;
-  std::istringstream lines(help);
-  int pending = 0;
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find("[not available yet]") == std::string::npos) continue;
-    std::istringstream words(line);
-    std::string name;
-    words >> name;
-    const Result result = runCli(name + " --anything x");
-    EXPECT_EQ(result.exit_code, 2) << name;
-    EXPECT_NE(result.output.find("is not available yet"), std::string::npos) << result.output;
-    EXPECT_EQ(lineCount(result.output), 1u) << result.output;
-    ++pending;
-  }
-  if (pending == 0) GTEST_SKIP() << "every subcommand of the contract is implemented";
 }
 
 // Bad configurations fail on one line naming the key, before the dataset is looked at: the dataset path

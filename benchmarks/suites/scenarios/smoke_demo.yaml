@@ -1,0 +1,7 @@
+# The demo site and tour, short and at a low resolution: cheap enough to render for every smoke batch.
+base: ../../../configs/scenarios/demo.yaml
+rig:
+  # Relative paths resolve beside this file, not beside the base: the demo's rig is named again.
+  calibration: ../../../configs/scenarios/demo_rig/kalibr_imucam_chain.yaml
+  resolution_scale: 0.1   # 147 x 144
+  camera_rate_hz: 10.0

@@ -112,11 +112,12 @@ std::vector<SuiteConfig> resolveConfigs(const std::vector<std::string>& paths, c
     if (!fs::is_regular_file(path, ec)) {
       throw Error(source, location, "pipeline file " + path.lexically_normal().string() + " does not exist");
     }
-    SuiteConfig config{eval::safeLabel(given), path.lexically_normal().string()};
+    SuiteConfig config{eval::safeLabel(given), path.lexically_normal().string(), ""};
     if (!labels.insert(config.label).second) {
       throw Error(source, location,
                   "two configurations are named '" + config.label + "'; their runs would share a folder");
     }
+    config.fingerprint = shortHash(Config::load(config.path).dump());
     configs.push_back(config);
   }
   return configs;
@@ -127,10 +128,15 @@ std::vector<eval::BatchJob> suiteJobs(const AblationSuite& suite) {
   std::vector<std::string> configs;
   for (const SuiteScenario& scenario : suite.scenarios) scenarios.push_back(scenario.label);
   for (const SuiteConfig& config : suite.configs) configs.push_back(config.label);
+  const std::string rules = "skipped_head_s: " + std::to_string(suite.rules.skip_s) +
+                            "\nmatch_tolerance_s: " + std::to_string(suite.rules.match_tolerance_s);
   std::vector<eval::BatchJob> jobs = eval::expandSuite(scenarios, configs, suite.seeds);
   for (eval::BatchJob& job : jobs) {
     for (const SuiteScenario& scenario : suite.scenarios) {
       if (scenario.label == job.scenario) job.fingerprint = scenario.fingerprint;
+    }
+    for (const SuiteConfig& config : suite.configs) {
+      if (config.label == job.config) job.run_fingerprint = shortHash(config.fingerprint + "\n" + rules);
     }
   }
   return jobs;

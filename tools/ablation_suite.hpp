@@ -19,8 +19,9 @@ struct SuiteScenario {
 };
 
 struct SuiteConfig {
-  std::string label;  // file stem
-  std::string path;   // the pipeline YAML
+  std::string label;        // file stem
+  std::string path;         // the pipeline YAML
+  std::string fingerprint;  // hash of the effective configuration (base files merged)
 };
 
 struct AblationSuite {
@@ -36,13 +37,14 @@ struct AblationSuite {
 // naming the file and the key. `scenario_dir` holds the built-in scenarios.
 AblationSuite loadAblationSuite(const std::string& path, const std::string& scenario_dir);
 
-// Pipeline files, relative to `base_dir` (empty: the working directory). Throws mvp::Error naming `source`
-// and `location` (the suite file and its key, or the command-line option) when one does not exist or two
-// share a file stem.
+// Pipeline files, relative to `base_dir` (empty: the working directory), loaded (not yet checked: the run
+// does that) for their fingerprints. Throws mvp::Error naming `source` and `location` (the suite file and
+// its key, or the command-line option) when one does not exist or two share a file stem.
 std::vector<SuiteConfig> resolveConfigs(const std::vector<std::string>& paths, const std::string& base_dir,
                                         const std::string& source, const std::string& location);
 
-// Every scenario x seed x configuration of the suite, with the scenarios' fingerprints in the jobs.
+// Every scenario x seed x configuration of the suite, with the fingerprints of the scenario (dataset) and
+// of the configuration and scoring rules (run) in the jobs.
 std::vector<eval::BatchJob> suiteJobs(const AblationSuite& suite);
 
 }  // namespace mvp::tools

@@ -10,7 +10,7 @@ std::vector<BatchJob> expandSuite(const std::vector<std::string>& scenarios, con
   std::vector<BatchJob> jobs;
   for (const std::string& scenario : scenarios) {
     for (std::uint64_t seed : seeds) {
-      for (const std::string& config : configs) jobs.push_back({scenario, config, seed, {}});
+      for (const std::string& config : configs) jobs.push_back({scenario, config, seed, {}, {}});
     }
   }
   return jobs;

@@ -13,6 +13,9 @@ struct BatchJob {
   // Short hash (hex digits) of what the dataset is made from (scenario content, overrides), so that a
   // changed scenario gets a new cache folder instead of a stale dataset. Empty: the key has no hash.
   std::string fingerprint;
+  // Short hash of what the run depends on besides the dataset (the configuration's content, the scoring
+  // rules): a report made with another one is redone. Empty matches only an empty one.
+  std::string run_fingerprint;
 };
 
 // Every scenario x config x seed, scenario-major (so a dataset's runs are next to each other).

@@ -51,9 +51,10 @@ void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& r
   const fs::path report_path = fs::path(result.run_dir) / "report.json";
   if (fs::exists(report_path)) {
     nlohmann::json report = readJsonFile(report_path.string());
-    // A report made from another dataset (the scenario changed since) is redone, not reused.
-    const nlohmann::json::json_pointer made_from("/job/dataset");
-    if (report.contains(made_from) && report.at(made_from) == datasetKey(result.job)) {
+    // A report made from another dataset, or with another configuration or rules, is redone.
+    const nlohmann::json recorded = report.value("job", nlohmann::json::object());
+    if (recorded.value("dataset", std::string()) == datasetKey(result.job) &&
+        recorded.value("run_fingerprint", std::string()) == result.job.run_fingerprint) {
       result.report = std::move(report);
       result.reused = true;
       return;
@@ -71,7 +72,7 @@ void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& r
   request.run_dir = result.run_dir;
   nlohmann::json report = reportJson(evaluateRun(request));
   report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed},
-                   {"dataset", datasetKey(result.job)}};
+                   {"dataset", datasetKey(result.job)}, {"run_fingerprint", result.job.run_fingerprint}};
   writeJsonFile(report_path.string(), report);  // last: its presence means the job is finished
   result.report = std::move(report);
 }

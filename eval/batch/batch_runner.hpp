@@ -2,8 +2,9 @@
 // Runs a list of batch jobs: renders each (scenario, seed) dataset once into a cache folder (normally
 // outside the repository), runs each configuration on it, evaluates the run as `mvp_slam eval` does and
 // keeps report.json beside it. Resumable: a dataset whose folder is complete and a run whose report.json
-// exists (made from the same dataset key) are reused, so a batch killed halfway redoes only the unfinished
-// jobs, and a changed scenario (new fingerprint, new key) is rendered and run again. Jobs run on several
+// exists (made from the same dataset key and run fingerprint) are reused, so a batch killed halfway redoes
+// only the unfinished jobs, a changed scenario (new fingerprint, new key) is rendered and run again, and a
+// changed configuration is run again on the cached dataset. Jobs run on several
 // worker threads; a dataset needed by two jobs at once is rendered by one of them while the other waits.
 //
 // The renderer and the runner are callbacks, so the simulator (and, in tests, a fake) plugs in here.

@@ -142,6 +142,23 @@ TEST(BatchRunner, AChangedScenarioIsRenderedAndRunAgain) {
   EXPECT_TRUE(fs::exists(root + "/cache/short-0000aaaa-seed1/.complete"));  // the old one is left alone
 }
 
+TEST(BatchRunner, AChangedConfigurationIsRunAgainOnTheCachedDataset) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options = optionsIn(root, 1);
+  std::vector<BatchJob> jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  jobs[0].run_fingerprint = "0000aaaa";
+  Fakes fakes;
+  runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  Fakes same;
+  EXPECT_TRUE(runBatch(jobs, same.renderer(), same.runner(), options)[0].reused);
+  jobs[0].run_fingerprint = "1111bbbb";
+  Fakes again;
+  const auto results = runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.renders.load(), 0);
+  EXPECT_EQ(again.runs.load(), 1);
+  EXPECT_EQ(results[0].report["job"]["run_fingerprint"], "1111bbbb");
+}
+
 TEST(BatchRunner, ScoresWithTheGivenRules) {
   const std::string root = mvp::test::scratchDir();
   BatchOptions options = optionsIn(root, 1);
@@ -154,7 +171,7 @@ TEST(BatchRunner, ScoresWithTheGivenRules) {
 }
 
 TEST(BatchJob, KeysAreFileNameSafe) {
-  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3, {}};
+  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3, {}, {}};
   EXPECT_EQ(datasetKey(job), "two_rooms-seed3");
   EXPECT_EQ(runKey(job), "two_rooms/no_plan/seed3");
   BatchJob hashed = job;

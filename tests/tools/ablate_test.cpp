@@ -1,6 +1,6 @@
 // `mvp_slam ablate` end to end through the real simulator, pipeline and evaluation: two tiny scenarios x
-// two configurations x two seeds, an interrupted batch resumed, a changed scenario re-rendered, and the
-// one-line errors of bad suite files.
+// two configurations x two seeds, an interrupted batch resumed, a changed scenario re-rendered, changed
+// rules re-scored, a failing job, and the one-line errors of bad suite files.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -67,7 +67,7 @@ std::string datasetFolder(const std::string& cache, const std::string& scenario,
   return {};
 }
 
-TEST(Ablate, RunsTheSuiteResumesAndRerendersAChangedScenario) {
+TEST(Ablate, RunsTheSuiteResumesAndRedoesWhatChanged) {
   const std::string dir = test::scratchDir();
   writeScenarios(dir);
   const std::string suite = writeSuite(dir, kSuite);
@@ -126,13 +126,23 @@ TEST(Ablate, RunsTheSuiteResumesAndRerendersAChangedScenario) {
 
   // A changed scenario (here: the suite's duration) gets a new dataset, and the runs made from the old one
   // are redone, not reused.
-  writeSuite(dir, std::regex_replace(kSuite, std::regex("duration_s: 4.0"), "duration_s: 4.5"));
-  const test::CliResult changed = runCli("-q ablate --suite " + suite + " --configs " + kSource +
-                                         "/configs/dead_reckoning.yaml --seeds 1 --out " + out + " --cache " + cache);
+  const std::string longer = std::regex_replace(kSuite, std::regex("duration_s: 4.0"), "duration_s: 4.5");
+  writeSuite(dir, longer);
+  const std::string seed1 = "-q ablate --suite " + suite + " --configs " + kSource +
+                            "/configs/dead_reckoning.yaml --seeds 1 --out " + out + " --cache " + cache;
+  const test::CliResult changed = runCli(seed1);
   ASSERT_EQ(changed.exit_code, 0) << changed.output;
   EXPECT_NE(changed.output.find("2 run, 0 reused, 0 failed; 2 datasets rendered"), std::string::npos) << changed.output;
   EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 6);
   EXPECT_EQ(readJsonFile(out + "/tables.json")["runs"].size(), 2u);
+
+  // Changed scoring rules: the runs are redone on the cached datasets.
+  writeSuite(dir, std::regex_replace(longer, std::regex("skipped_head_s: 1.0"), "skipped_head_s: 1.5"));
+  const test::CliResult rescored = runCli(seed1);
+  ASSERT_EQ(rescored.exit_code, 0) << rescored.output;
+  EXPECT_NE(rescored.output.find("2 run, 0 reused, 0 failed; 0 datasets rendered"), std::string::npos)
+      << rescored.output;
+  EXPECT_EQ(readJsonFile(out + "/runs/tiny_site/dead_reckoning/seed1/report.json")["rules"]["skipped_head_s"], 1.5);
 }
 
 // A job that fails is a row with its error in the tables, one line on stderr and a non-zero exit; the

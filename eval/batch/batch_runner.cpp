@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/io/json_file.hpp"
+#include "eval/batch/file_lock.hpp"
 #include "eval/run_evaluation.hpp"
 
 namespace fs = std::filesystem;
@@ -17,7 +18,8 @@ namespace fs = std::filesystem;
 namespace mvp::eval {
 namespace {
 
-// One lock per dataset folder, so two jobs of one dataset render it once.
+// One lock per dataset folder, so two jobs of one dataset render it once (the lock file alone is not
+// enough: on some file systems flock does not exclude threads of one process).
 class DatasetLocks {
  public:
   std::mutex& of(const std::string& key) {
@@ -33,8 +35,12 @@ class DatasetLocks {
 };
 
 // Renders into a temporary folder and renames it into place when done: an interrupted render leaves only
-// the temporary, which the next attempt clears. Returns whether it rendered.
+// the temporary, which the next attempt clears. Another process sharing the cache waits on the dataset's
+// lock file instead of rendering into the same temporary. Returns whether it rendered.
 bool ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
+  const fs::path locks = fs::path(dataset_dir).parent_path() / kDatasetLockFolder;
+  fs::create_directories(locks);
+  const ExclusiveFileLock lock((locks / fs::path(dataset_dir).filename()).string());
   if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return false;
   const fs::path partial = dataset_dir + ".partial";
   fs::remove_all(partial);

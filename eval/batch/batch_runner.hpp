@@ -49,5 +49,8 @@ std::vector<BatchResult> runBatch(const std::vector<BatchJob>& jobs, const Rende
 
 // The marker written last into a complete dataset folder.
 inline constexpr const char* kDatasetCompleteMarker = ".complete";
+// The folder of the cache that holds one lock file per dataset (renders of one dataset by two processes
+// sharing the cache take turns).
+inline constexpr const char* kDatasetLockFolder = ".locks";
 
 }  // namespace mvp::eval

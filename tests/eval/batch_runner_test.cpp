@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/io/json_file.hpp"
@@ -157,6 +159,30 @@ TEST(BatchRunner, AChangedConfigurationIsRunAgainOnTheCachedDataset) {
   EXPECT_EQ(again.renders.load(), 0);
   EXPECT_EQ(again.runs.load(), 1);
   EXPECT_EQ(results[0].report["job"]["run_fingerprint"], "1111bbbb");
+}
+
+// Two batches (two processes, in real use) sharing one cache: the second waits on the dataset's lock file
+// while the first renders, then finds the dataset complete.
+TEST(BatchRunner, TwoBatchesSharingACacheRenderADatasetOnce) {
+  const std::string root = mvp::test::scratchDir();
+  const auto jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  Fakes fakes;
+  const RenderDataset slow_render = [&fakes](const std::string& scenario, std::uint64_t seed, const std::string& dir) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // long enough for the other batch to arrive
+    fakes.renderer()(scenario, seed, dir);
+  };
+  BatchOptions options_a = optionsIn(root, 1);
+  BatchOptions options_b = options_a;
+  options_a.out_dir = root + "/out_a";
+  options_b.out_dir = root + "/out_b";
+  std::vector<BatchResult> first;
+  std::vector<BatchResult> second;
+  std::thread other([&] { first = runBatch(jobs, slow_render, fakes.runner(), options_a); });
+  second = runBatch(jobs, slow_render, fakes.runner(), options_b);
+  other.join();
+  EXPECT_EQ(fakes.renders.load(), 1);
+  EXPECT_TRUE(first[0].error.empty()) << first[0].error;
+  EXPECT_TRUE(second[0].error.empty()) << second[0].error;
 }
 
 TEST(BatchRunner, ScoresWithTheGivenRules) {

@@ -45,6 +45,16 @@ std::string writeSuite(const std::string& dir, const std::string& body) {
 const std::string kSuite =
     "scenarios: [tiny_demo.yaml, tiny_site.yaml]\nduration_s: 4.0\nseeds: [1, 2]\neval: {skipped_head_s: 1.0}\n";
 
+// The cache's dataset folders (not its .locks folder).
+std::vector<std::string> datasetFolders(const std::string& cache) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(cache)) {
+    const std::string name = entry.path().filename().string();
+    if (name.front() != '.') names.push_back(name);
+  }
+  return names;
+}
+
 // Modification times of every report.json (by run folder) and every finished dataset (by folder name).
 std::map<std::string, fs::file_time_type> finishedFiles(const std::string& out, const std::string& cache) {
   std::map<std::string, fs::file_time_type> times;
@@ -53,16 +63,16 @@ std::map<std::string, fs::file_time_type> finishedFiles(const std::string& out, 
       times[fs::relative(entry.path().parent_path(), out).string()] = fs::last_write_time(entry.path());
     }
   }
-  for (const auto& entry : fs::directory_iterator(cache)) {
-    times[entry.path().filename().string()] = fs::last_write_time(entry.path() / ".complete");
+  for (const std::string& dataset : datasetFolders(cache)) {
+    times[dataset] = fs::last_write_time(fs::path(cache) / dataset / ".complete");
   }
   return times;
 }
 
 std::string datasetFolder(const std::string& cache, const std::string& scenario, int seed) {
   const std::regex pattern(scenario + "-[0-9a-f]{8}-seed" + std::to_string(seed));
-  for (const auto& entry : fs::directory_iterator(cache)) {
-    if (std::regex_match(entry.path().filename().string(), pattern)) return entry.path().filename().string();
+  for (const std::string& name : datasetFolders(cache)) {
+    if (std::regex_match(name, pattern)) return name;
   }
   return {};
 }
@@ -133,7 +143,7 @@ TEST(Ablate, RunsTheSuiteResumesAndRedoesWhatChanged) {
   const test::CliResult changed = runCli(seed1);
   ASSERT_EQ(changed.exit_code, 0) << changed.output;
   EXPECT_NE(changed.output.find("2 run, 0 reused, 0 failed; 2 datasets rendered"), std::string::npos) << changed.output;
-  EXPECT_EQ(std::distance(fs::directory_iterator(cache), fs::directory_iterator()), 6);
+  EXPECT_EQ(datasetFolders(cache).size(), 6u);
   EXPECT_EQ(readJsonFile(out + "/tables.json")["runs"].size(), 2u);
 
   // Changed scoring rules: the runs are redone on the cached datasets.

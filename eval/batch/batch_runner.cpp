@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/io/json_file.hpp"
+#include "eval/batch/file_lock.hpp"
 #include "eval/run_evaluation.hpp"
 
 namespace fs = std::filesystem;
@@ -17,7 +18,8 @@ namespace fs = std::filesystem;
 namespace mvp::eval {
 namespace {
 
-// One lock per dataset folder, so two jobs of one dataset render it once.
+// One lock per dataset folder, so two jobs of one dataset render it once (the lock file alone is not
+// enough: on some file systems flock does not exclude threads of one process).
 class DatasetLocks {
  public:
   std::mutex& of(const std::string& key) {
@@ -33,9 +35,13 @@ class DatasetLocks {
 };
 
 // Renders into a temporary folder and renames it into place when done: an interrupted render leaves only
-// the temporary, which the next attempt clears.
-void ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
-  if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return;
+// the temporary, which the next attempt clears. Another process sharing the cache waits on the dataset's
+// lock file instead of rendering into the same temporary. Returns whether it rendered.
+bool ensureDataset(const BatchJob& job, const std::string& dataset_dir, const RenderDataset& render) {
+  const fs::path locks = fs::path(dataset_dir).parent_path() / kDatasetLockFolder;
+  fs::create_directories(locks);
+  const ExclusiveFileLock lock((locks / fs::path(dataset_dir).filename()).string());
+  if (fs::exists(fs::path(dataset_dir) / kDatasetCompleteMarker)) return false;
   const fs::path partial = dataset_dir + ".partial";
   fs::remove_all(partial);
   fs::remove_all(dataset_dir);  // a folder without the marker is an unfinished render
@@ -43,27 +49,36 @@ void ensureDataset(const BatchJob& job, const std::string& dataset_dir, const Re
   render(job.scenario, job.seed, partial.string());
   std::ofstream(partial / kDatasetCompleteMarker) << job.scenario << " seed " << job.seed << "\n";
   fs::rename(partial, dataset_dir);
+  return true;
 }
 
-void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, DatasetLocks& locks) {
+void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, const EvaluationRequest& evaluation,
+            DatasetLocks& locks) {
   const fs::path report_path = fs::path(result.run_dir) / "report.json";
   if (fs::exists(report_path)) {
-    result.report = readJsonFile(report_path.string());
-    result.reused = true;
-    return;
+    nlohmann::json report = readJsonFile(report_path.string());
+    // A report made from another dataset, or with another configuration or rules, is redone.
+    const nlohmann::json recorded = report.value("job", nlohmann::json::object());
+    if (recorded.value("dataset", std::string()) == datasetKey(result.job) &&
+        recorded.value("run_fingerprint", std::string()) == result.job.run_fingerprint) {
+      result.report = std::move(report);
+      result.reused = true;
+      return;
+    }
   }
   {
     const std::lock_guard<std::mutex> guard(locks.of(result.dataset_dir));
-    ensureDataset(result.job, result.dataset_dir, render);
+    result.rendered = ensureDataset(result.job, result.dataset_dir, render);
   }
   fs::remove_all(result.run_dir);  // leftovers of an interrupted run
   fs::create_directories(result.run_dir);
   run(result.job.config, result.dataset_dir, result.run_dir);
-  EvaluationRequest request;
+  EvaluationRequest request = evaluation;
   request.dataset_dir = result.dataset_dir;
   request.run_dir = result.run_dir;
   nlohmann::json report = reportJson(evaluateRun(request));
-  report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed}};
+  report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed},
+                   {"dataset", datasetKey(result.job)}, {"run_fingerprint", result.job.run_fingerprint}};
   writeJsonFile(report_path.string(), report);  // last: its presence means the job is finished
   result.report = std::move(report);
 }
@@ -85,7 +100,7 @@ std::vector<BatchResult> runBatch(const std::vector<BatchJob>& jobs, const Rende
   const auto worker = [&] {
     for (std::size_t i = next++; i < results.size(); i = next++) {
       try {
-        runJob(results[i], render, run, locks);
+        runJob(results[i], render, run, options.evaluation, locks);
       } catch (const std::exception& e) {  // mvp::Error, or a filesystem error of the cache
         results[i].error = e.what();
         results[i].report = nullptr;

@@ -2,7 +2,9 @@
 // Runs a list of batch jobs: renders each (scenario, seed) dataset once into a cache folder (normally
 // outside the repository), runs each configuration on it, evaluates the run as `mvp_slam eval` does and
 // keeps report.json beside it. Resumable: a dataset whose folder is complete and a run whose report.json
-// exists are reused, so a batch killed halfway redoes only the unfinished jobs. Jobs run on several
+// exists (made from the same dataset key and run fingerprint) are reused, so a batch killed halfway redoes
+// only the unfinished jobs, a changed scenario (new fingerprint, new key) is rendered and run again, and a
+// changed configuration is run again on the cached dataset. Jobs run on several
 // worker threads; a dataset needed by two jobs at once is rendered by one of them while the other waits.
 //
 // The renderer and the runner are callbacks, so the simulator (and, in tests, a fake) plugs in here.
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "eval/batch/batch_job.hpp"
+#include "eval/run_evaluation.hpp"
 
 namespace mvp::eval {
 
@@ -25,6 +28,8 @@ struct BatchOptions {
   std::string out_dir;    // runs/<scenario>/<config>/seed<N>/ below it
   std::string cache_dir;  // rendered datasets, <scenario>-seed<N>/
   std::size_t workers = 2;
+  // How each run is scored (estimate frame, rules); its dataset and run folders are filled in per job.
+  EvaluationRequest evaluation;
 };
 
 struct BatchResult {
@@ -33,6 +38,7 @@ struct BatchResult {
   std::string run_dir;
   nlohmann::json report;  // report.json; null when the job failed
   bool reused = false;    // report.json was already there
+  bool rendered = false;  // this job rendered its dataset (no complete one was cached)
   std::string error;      // the failure's one-line message; empty on success
 };
 
@@ -43,5 +49,8 @@ std::vector<BatchResult> runBatch(const std::vector<BatchJob>& jobs, const Rende
 
 // The marker written last into a complete dataset folder.
 inline constexpr const char* kDatasetCompleteMarker = ".complete";
+// The folder of the cache that holds one lock file per dataset (renders of one dataset by two processes
+// sharing the cache take turns).
+inline constexpr const char* kDatasetLockFolder = ".locks";
 
 }  // namespace mvp::eval

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/io/json_file.hpp"
@@ -46,9 +48,17 @@ struct Fakes {
   }
 };
 
+BatchOptions optionsIn(const std::string& root, std::size_t workers) {
+  BatchOptions options;
+  options.out_dir = root + "/out";
+  options.cache_dir = root + "/cache";
+  options.workers = workers;
+  return options;
+}
+
 TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   const std::string root = mvp::test::scratchDir();
-  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const BatchOptions options = optionsIn(root, 2);
   const auto jobs = expandSuite({"short", "long"}, {"offset_10.yaml", "offset_50.yaml"}, {1, 2});
   ASSERT_EQ(jobs.size(), 8u);
   Fakes fakes;
@@ -63,6 +73,9 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
     EXPECT_TRUE(fs::exists(result.run_dir + "/report.json"));
   }
   EXPECT_TRUE(fs::exists(root + "/cache/short-seed1/.complete"));
+  int rendered = 0;
+  for (const BatchResult& result : results) rendered += result.rendered ? 1 : 0;
+  EXPECT_EQ(rendered, 4);
 
   // Interrupted: two runs were killed before writing report.json (short/seed2/offset_50 and
   // long/seed2/offset_50), and the render of long-seed2 never finished.
@@ -79,6 +92,8 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   int reused = 0;
   for (const BatchResult& r : resumed) reused += r.reused ? 1 : 0;
   EXPECT_EQ(reused, 6);
+  EXPECT_TRUE(resumed[7].rendered);  // the job that needed long-seed2 first
+  EXPECT_EQ(resumed[7].report["job"]["dataset"], "long-seed2");
 
   writeBatchTables(resumed, options.out_dir);
   const nlohmann::json tables = readJsonFile(options.out_dir + "/tables.json");
@@ -96,7 +111,7 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
 
 TEST(BatchRunner, AFailingJobIsReportedAndRetriedLater) {
   const std::string root = mvp::test::scratchDir();
-  const BatchOptions options{root + "/out", root + "/cache", 2};
+  const BatchOptions options = optionsIn(root, 2);
   const auto jobs = expandSuite({"short"}, {"offset_20.yaml", "broken.yaml"}, {7});
   Fakes fakes;
   const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
@@ -112,10 +127,83 @@ TEST(BatchRunner, AFailingJobIsReportedAndRetriedLater) {
   EXPECT_TRUE(tables["means"][1]["coverage"].is_null());
 }
 
+TEST(BatchRunner, AChangedScenarioIsRenderedAndRunAgain) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options = optionsIn(root, 1);
+  std::vector<BatchJob> jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  jobs[0].fingerprint = "0000aaaa";
+  Fakes fakes;
+  runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  jobs[0].fingerprint = "1111bbbb";
+  Fakes again;
+  const auto results = runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.renders.load(), 1);
+  EXPECT_EQ(again.runs.load(), 1);
+  EXPECT_FALSE(results[0].reused);
+  EXPECT_EQ(results[0].report["job"]["dataset"], "short-1111bbbb-seed1");
+  EXPECT_TRUE(fs::exists(root + "/cache/short-0000aaaa-seed1/.complete"));  // the old one is left alone
+}
+
+TEST(BatchRunner, AChangedConfigurationIsRunAgainOnTheCachedDataset) {
+  const std::string root = mvp::test::scratchDir();
+  const BatchOptions options = optionsIn(root, 1);
+  std::vector<BatchJob> jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  jobs[0].run_fingerprint = "0000aaaa";
+  Fakes fakes;
+  runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  Fakes same;
+  EXPECT_TRUE(runBatch(jobs, same.renderer(), same.runner(), options)[0].reused);
+  jobs[0].run_fingerprint = "1111bbbb";
+  Fakes again;
+  const auto results = runBatch(jobs, again.renderer(), again.runner(), options);
+  EXPECT_EQ(again.renders.load(), 0);
+  EXPECT_EQ(again.runs.load(), 1);
+  EXPECT_EQ(results[0].report["job"]["run_fingerprint"], "1111bbbb");
+}
+
+// Two batches (two processes, in real use) sharing one cache: the second waits on the dataset's lock file
+// while the first renders, then finds the dataset complete.
+TEST(BatchRunner, TwoBatchesSharingACacheRenderADatasetOnce) {
+  const std::string root = mvp::test::scratchDir();
+  const auto jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  Fakes fakes;
+  const RenderDataset slow_render = [&fakes](const std::string& scenario, std::uint64_t seed, const std::string& dir) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // long enough for the other batch to arrive
+    fakes.renderer()(scenario, seed, dir);
+  };
+  BatchOptions options_a = optionsIn(root, 1);
+  BatchOptions options_b = options_a;
+  options_a.out_dir = root + "/out_a";
+  options_b.out_dir = root + "/out_b";
+  std::vector<BatchResult> first;
+  std::vector<BatchResult> second;
+  std::thread other([&] { first = runBatch(jobs, slow_render, fakes.runner(), options_a); });
+  second = runBatch(jobs, slow_render, fakes.runner(), options_b);
+  other.join();
+  EXPECT_EQ(fakes.renders.load(), 1);
+  EXPECT_TRUE(first[0].error.empty()) << first[0].error;
+  EXPECT_TRUE(second[0].error.empty()) << second[0].error;
+}
+
+TEST(BatchRunner, ScoresWithTheGivenRules) {
+  const std::string root = mvp::test::scratchDir();
+  BatchOptions options = optionsIn(root, 1);
+  options.evaluation.rules.skip_s = 2.0;
+  Fakes fakes;
+  const auto jobs = expandSuite({"short"}, {"offset_10.yaml"}, {1});
+  const auto results = runBatch(jobs, fakes.renderer(), fakes.runner(), options);
+  ASSERT_TRUE(results[0].error.empty()) << results[0].error;
+  EXPECT_EQ(results[0].report["rules"]["skipped_head_s"], 2.0);
+}
+
 TEST(BatchJob, KeysAreFileNameSafe) {
-  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3};
+  const BatchJob job{"configs/scenarios/two rooms.yaml", "configs/ablations/no_plan.yaml", 3, {}, {}};
   EXPECT_EQ(datasetKey(job), "two_rooms-seed3");
   EXPECT_EQ(runKey(job), "two_rooms/no_plan/seed3");
+  BatchJob hashed = job;
+  hashed.fingerprint = "0123abcd";
+  EXPECT_EQ(datasetKey(hashed), "two_rooms-0123abcd-seed3");
+  EXPECT_EQ(runKey(hashed), "two_rooms/no_plan/seed3");  // the runs' folders do not depend on it
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+#include "semantics/wall_detector.hpp"
+
+namespace mvp {
+
+WallDetectorParams WallDetectorParams::fromConfig(const ConfigNode& node) {
+  WallDetectorParams p;
+  p.labels = PointLabelerParams::fromConfig(node.child("labels", true));
+  p.fit = WallFitParams::fromConfig(node.child("fit", true));
+  p.track = WallTrackParams::fromConfig(node.child("track", true));
+  p.local_radius_m = node.getInRange<double>("local_radius_m", p.local_radius_m, 0.1, 1000.0);
+  return p;
+}
+
+void WallDetector::observe(const std::vector<LabelledObservation>& observations) {
+  for (const LabelledObservation& o : observations) {
+    labeler_.observe(o.label, o.point_w, o.camera_w, o.viewing_normal_w, &labels_[o.point]);
+  }
+}
+
+bool WallDetector::isWallPoint(std::uint64_t point) const {
+  const auto it = labels_.find(point);
+  return it != labels_.end() && labeler_.isWall(it->second);
+}
+
+std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3& T_world_body,
+                                               const Eigen::Vector3d& camera_w,
+                                               const std::vector<MapPointPosition>& local_points) {
+  std::vector<Eigen::Vector3d> wall_points;
+  for (const MapPointPosition& p : local_points) {
+    if ((p.position_w - camera_w).head<2>().norm() > params_.local_radius_m) continue;
+    if (isWallPoint(p.point)) wall_points.push_back(p.position_w);
+  }
+  WallFitParams fit = params_.fit;
+  fit.seed = params_.fit.seed + keyframe;  // deterministic per keyframe, not the same draws every time
+  std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit);
+  tracker_.update(keyframe, T_world_body, walls);
+  return walls;
+}
+
+}  // namespace mvp

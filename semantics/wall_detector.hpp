@@ -1,0 +1,62 @@
+#pragma once
+// The wall module's core, independent of how the map is stored: per frame it takes the labels of the
+// local-map points it saw (at their projections), per keyframe it fits walls to the local map's wall
+// points and tracks them. The pipeline module around it gives it the map's points, poses and label
+// images; walls.json and the association read its tracker.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "semantics/point_labeler.hpp"
+#include "semantics/vertical_wall_fitter.hpp"
+#include "semantics/wall_tracker.hpp"
+
+namespace mvp {
+
+struct WallDetectorParams {
+  PointLabelerParams labels;
+  WallFitParams fit;
+  WallTrackParams track;
+  double local_radius_m = 10.0;  // wall points farther than this (horizontally) from the keyframe are not fitted
+
+  // Children `labels`, `fit`, `track` and the key local_radius_m, all optional.
+  static WallDetectorParams fromConfig(const ConfigNode& node);
+};
+
+// One map point seen in one frame, with the label of its pixel.
+struct LabelledObservation {
+  std::uint64_t point = 0;
+  Eigen::Vector3d point_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d camera_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d viewing_normal_w = Eigen::Vector3d::UnitX();  // the point's mean viewing direction
+  SemanticClass label = SemanticClass::Unknown;
+};
+
+struct MapPointPosition {
+  std::uint64_t point = 0;
+  Eigen::Vector3d position_w = Eigen::Vector3d::Zero();
+};
+
+class WallDetector {
+ public:
+  explicit WallDetector(const WallDetectorParams& params)
+      : params_(params), labeler_(params.labels), tracker_(params.track) {}
+
+  void observe(const std::vector<LabelledObservation>& observations);
+  // Fits the wall points among `local_points` (current positions, e.g. after local BA) at keyframe
+  // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`. Returns the fits.
+  std::vector<FittedWall> keyframe(std::uint64_t keyframe, const SE3& T_world_body, const Eigen::Vector3d& camera_w,
+                                   const std::vector<MapPointPosition>& local_points);
+
+  bool isWallPoint(std::uint64_t point) const;
+  const WallTracker& tracker() const { return tracker_; }
+
+ private:
+  WallDetectorParams params_;
+  PointLabeler labeler_;
+  WallTracker tracker_;
+  std::unordered_map<std::uint64_t, PointLabelState> labels_;
+};
+
+}  // namespace mvp

@@ -1,0 +1,112 @@
+#include "semantics/wall_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace mvp {
+namespace {
+
+// A 12 x 8 x 3 m room: map points on its four walls, floor and ceiling, and on a 1 m box of clutter.
+struct Room {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<SemanticClass> truth;
+};
+
+Room room() {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Room r;
+  auto add = [&](const Eigen::Vector3d& p, SemanticClass c) {
+    r.points.push_back(p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    r.truth.push_back(c);
+  };
+  for (int i = 0; i < 200; ++i) {
+    add({12 * u(rng), 0.0, 3 * u(rng)}, SemanticClass::Wall);
+    add({12 * u(rng), 8.0, 3 * u(rng)}, SemanticClass::Wall);
+    add({0.0, 8 * u(rng), 3 * u(rng)}, SemanticClass::Wall);
+    add({12.0, 8 * u(rng), 3 * u(rng)}, SemanticClass::Wall);
+  }
+  for (int i = 0; i < 400; ++i) {
+    add({12 * u(rng), 8 * u(rng), 0.0}, SemanticClass::Floor);
+    add({12 * u(rng), 8 * u(rng), 3.0}, SemanticClass::Ceiling);
+  }
+  for (int i = 0; i < 80; ++i) add({6 + u(rng), 4.0, u(rng)}, SemanticClass::Other);  // the box's front face
+  return r;
+}
+
+// The segmenter's labels: 8 % random confusions, and floor points within 0.4 m of a wall labelled wall
+// half of the time (boundary bleed-through).
+SemanticClass noisyLabel(const Room& r, std::size_t i, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::Vector3d& p = r.points[i];
+  const double to_wall = std::min({p.x(), 12.0 - p.x(), p.y(), 8.0 - p.y()});
+  if (r.truth[i] == SemanticClass::Floor && to_wall < 0.4 && u(rng) < 0.5) return SemanticClass::Wall;
+  if (u(rng) < 0.08) return r.truth[i] == SemanticClass::Wall ? SemanticClass::Other : SemanticClass::Wall;
+  return r.truth[i];
+}
+
+std::vector<TrackedWall> runThroughRoom(const WallDetectorParams& params) {
+  const Room r = room();
+  WallDetector detector(params);
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector3d> viewing_sum(r.points.size(), Eigen::Vector3d::Zero());
+  std::vector<MapPointPosition> local;
+  for (std::size_t i = 0; i < r.points.size(); ++i) local.push_back({i, r.points[i]});
+  int frame = 0;
+  // A walk around the room's middle, 3 frames per keyframe, 24 keyframes.
+  for (int kf = 0; kf < 24; ++kf) {
+    for (int f = 0; f < 3; ++f, ++frame) {
+      const double a = 2 * M_PI * frame / 72.0;
+      const Eigen::Vector3d camera(6 + 3.5 * std::cos(a), 4 + 2 * std::sin(a), 1.3);
+      std::vector<LabelledObservation> seen;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        if ((r.points[i] - camera).norm() > 7.0) continue;
+        viewing_sum[i] += (camera - r.points[i]).normalized();
+        seen.push_back({i, r.points[i], camera, viewing_sum[i].normalized(), noisyLabel(r, i, rng)});
+      }
+      detector.observe(seen);
+      if (f == 2) detector.keyframe(static_cast<std::uint64_t>(kf), SE3(Eigen::Matrix3d::Identity(), camera), camera, local);
+    }
+  }
+  std::vector<TrackedWall> confirmed;
+  for (const TrackedWall* w : detector.tracker().confirmed()) confirmed.push_back(*w);
+  return confirmed;
+}
+
+bool isRoomWall(const TrackedWall& w) {
+  const Eigen::Vector3d n = w.plane.normal();
+  // Normals point into the room: +y at y = 0, -y at y = 8, +x at x = 0, -x at x = 12.
+  const double along_y = n.dot(Eigen::Vector3d::UnitY()), along_x = n.dot(Eigen::Vector3d::UnitX());
+  if (along_y > 0.999) return std::abs(w.plane.distance - 0.0) < 0.05;
+  if (along_y < -0.999) return std::abs(w.plane.distance + 8.0) < 0.05;
+  if (along_x > 0.999) return std::abs(w.plane.distance - 0.0) < 0.05;
+  if (along_x < -0.999) return std::abs(w.plane.distance + 12.0) < 0.05;
+  return false;
+}
+
+TEST(WallDetector, FindsTheFourWallsOfARoomAndNothingElse) {
+  const auto confirmed = runThroughRoom(WallDetectorParams{});
+  EXPECT_EQ(confirmed.size(), 4u);
+  for (const TrackedWall& w : confirmed) {
+    EXPECT_TRUE(isRoomWall(w)) << "azimuth " << w.plane.azimuth << " distance " << w.plane.distance;
+    EXPECT_GE(w.measurements.size(), 3u);
+  }
+}
+
+TEST(WallDetector, ConfigReadsEveryPart) {
+  const Config config = Config::fromString(
+      "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04}\ntrack: {confirm_fits: 4}\nlocal_radius_m: 6\n", "w.yaml");
+  const WallDetectorParams p = WallDetectorParams::fromConfig(config.root());
+  EXPECT_EQ(p.labels.saturation, 7);
+  EXPECT_DOUBLE_EQ(p.fit.inlier_threshold_m, 0.04);
+  EXPECT_EQ(p.track.confirm_fits, 4);
+  EXPECT_DOUBLE_EQ(p.local_radius_m, 6.0);
+  EXPECT_NO_THROW(config.rejectUnusedKeys());
+}
+
+}  // namespace
+}  // namespace mvp

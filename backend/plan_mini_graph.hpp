@@ -1,0 +1,66 @@
+#pragma once
+// Step 1 of the plan integration (paper Sec. III-D): the local 4-DoF alignment mini-graph of one
+// committed association (W_s, W_plan). The plan face is a fixed vertex, the detected wall an optimizable
+// one, joined by a high-information plane_alignment edge; every keyframe that observed W_s is tied to it
+// by a plane_projection edge against the measurement it stored when it observed the wall, and the
+// window's keyframes to each other by relative_4dof edges (temporal chain and covisibility) that keep
+// the local shape. Free keyframes: the observers, the temporal gap between them and their covisibility
+// neighbours, capped at the most recent `max_window`. The map's first keyframe (the plan anchor) is the
+// gauge while no earlier plan correction exists and it is in the window; otherwise the window's oldest
+// keyframe gets a weak prior, since one wall fixes just yaw and the across-wall position. The result is corrected keyframe targets with the wall's normal, not pose
+// edits: Step 2 propagates them.
+#include <utility>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/geometry/se3.hpp"
+#include "core/variables/vertical_plane.hpp"
+
+namespace mvp {
+
+struct MiniGraphParams {
+  // Lambda_B: the alignment edge, high information (the plan is the reference).
+  double alignment_sigma_angle = 1e-3;     // rad
+  double alignment_sigma_distance = 1e-3;  // m
+  // Lambda_pi: a keyframe's wall measurement, about the wall fit's accuracy.
+  double projection_sigma_angle = 0.01;    // rad
+  double projection_sigma_distance = 0.02; // m
+  // Lambda_ij: relative edges, the SLAM estimate's local accuracy.
+  double relative_sigma_yaw = 0.005;       // rad
+  double relative_sigma_translation = 0.02;  // m
+  std::size_t max_window = 200;            // the paper's maximum window size (keyframes)
+
+  static MiniGraphParams fromConfig(const ConfigNode& node);
+};
+
+struct WallObservationOf {
+  std::size_t keyframe = 0;            // index into the problem's poses
+  Eigen::Vector3d normal_body = Eigen::Vector3d::UnitX();
+  double distance_body = 0.0;          // n_b . p_b = d_b in the keyframe's body frame
+};
+
+struct MiniGraphProblem {
+  std::vector<SE3> poses;              // T_world_imu of the map's keyframes, in time order
+  std::vector<WallObservationOf> observations;
+  VerticalPlane detected;              // W_s as the map has it (world)
+  VerticalPlane plan;                  // W_plan, the matched face (world = plan frame)
+  std::vector<std::pair<std::size_t, std::size_t>> covisibility;  // keyframe pairs sharing map points
+  bool earlier_correction = false;     // a previous association already anchored the map to the plan
+};
+
+struct CorrectedTarget {
+  std::size_t keyframe = 0;
+  SE3 target;                          // the corrected pose (roll and pitch kept)
+  Eigen::Vector3d wall_normal = Eigen::Vector3d::UnitX();  // of the plan face, world
+};
+
+struct MiniGraphResult {
+  std::vector<CorrectedTarget> targets;  // one per free keyframe
+  VerticalPlane detected;                // W_s after the alignment
+  double initial_cost = 0.0, final_cost = 0.0;
+};
+
+// Throws mvp::Error when there is no observation or an index is out of range.
+MiniGraphResult alignToPlan(const MiniGraphProblem& problem, const MiniGraphParams& params);
+
+}  // namespace mvp

@@ -1,0 +1,102 @@
+#include "backend/plan_propagation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "backend/optimizer.hpp"
+#include "core/error.hpp"
+#include "factors/plan_prior_factor.hpp"
+#include "factors/relative_4dof_factor.hpp"
+
+namespace mvp {
+namespace {
+
+bool sameAxis(const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d& n, double parallel_dot) {
+  return std::any_of(normals.begin(), normals.end(),
+                     [&](const Eigen::Vector3d& m) { return std::abs(m.dot(n)) >= parallel_dot; });
+}
+
+}  // namespace
+
+PropagationParams PropagationParams::fromConfig(const ConfigNode& node) {
+  PropagationParams p;
+  p.backward_keyframes = node.getInRange<std::size_t>("backward_keyframes", p.backward_keyframes, 0, 100000);
+  p.min_same_axis_priors = node.getInRange<int>("min_same_axis_priors", p.min_same_axis_priors, 0, 100000);
+  p.parallel_dot = node.getInRange<double>("parallel_dot", p.parallel_dot, 0.0, 1.0);
+  p.relative_sigma_yaw = node.getInRange<double>("relative_sigma_yaw", p.relative_sigma_yaw, 1e-9, 10.0);
+  p.relative_sigma_translation =
+      node.getInRange<double>("relative_sigma_translation", p.relative_sigma_translation, 1e-9, 100.0);
+  return p;
+}
+
+PropagationResult propagateCorrection(const PropagationProblem& p, const PropagationParams& params) {
+  const std::size_t n = p.poses.size();
+  if (p.fresh.empty()) throw Error("plan propagation", "fresh", "no corrected targets to propagate");
+  const auto check = [&](std::size_t k, const char* what) {
+    if (k >= n) throw Error("plan propagation", what, "keyframe " + std::to_string(k) + " of " + std::to_string(n));
+  };
+  std::size_t fresh_begin = n;
+  for (const CorrectedTarget& t : p.fresh) check(t.keyframe, "fresh"), fresh_begin = std::min(fresh_begin, t.keyframe);
+  for (const StoredCorrection& c : p.previous) check(c.keyframe, "previous");
+  for (const auto& [a, b] : p.covisibility) check(a, "covisibility"), check(b, "covisibility");
+  const Eigen::Vector3d axis = p.fresh.front().wall_normal;
+
+  // Anchor: the latest previous correction before the fresh span on the same axis.
+  std::size_t start = fresh_begin;
+  for (const StoredCorrection& c : p.previous) {
+    if (c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot)) {
+      start = start == fresh_begin ? c.keyframe : std::max(start, c.keyframe);
+    }
+  }
+  std::size_t begin = start > params.backward_keyframes ? start - params.backward_keyframes : 0;
+  const auto sameAxisPriorsFrom = [&](std::size_t from) {
+    int count = 0;
+    for (const StoredCorrection& c : p.previous) {
+      count += c.keyframe >= from && c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot);
+    }
+    return count;
+  };
+  const std::size_t step = std::max<std::size_t>(params.backward_keyframes, 1);
+  while (begin > 0 && sameAxisPriorsFrom(begin) < params.min_same_axis_priors && sameAxisPriorsFrom(0) > sameAxisPriorsFrom(begin)) {
+    begin = begin > step ? begin - step : 0;
+  }
+
+  Values values;
+  FactorGraph graph;
+  const std::size_t first = begin > 0 ? begin - 1 : 0;  // the fixed boundary keyframe (or the gauge)
+  for (std::size_t k = first; k < n; ++k) values.insertPose(X(k), p.poses[k], /*four_dof=*/true);
+  if (begin > 0 || p.previous.empty()) graph.fix(X(first));
+  for (std::size_t k = first; k + 1 < n; ++k) {
+    graph.emplace<Relative4DofFactor>(X(k), X(k + 1), Relative4DofFactor::relativeOf(p.poses[k], p.poses[k + 1]),
+                                      params.relative_sigma_yaw, params.relative_sigma_translation);
+  }
+  std::set<std::pair<std::size_t, std::size_t>> chain;
+  for (const auto& [a, b] : p.covisibility) {
+    const std::size_t i = std::min(a, b), j = std::max(a, b);
+    if (i < first || j == i || j == i + 1 || !chain.insert({i, j}).second) continue;
+    graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]),
+                                      params.relative_sigma_yaw, params.relative_sigma_translation);
+  }
+  PropagationResult result;
+  for (const StoredCorrection& c : p.previous) {
+    if (c.keyframe < begin) continue;
+    graph.emplace<PlanPriorFactor>(X(c.keyframe), c.target, c.wall_normals, PlanPriorWeights::propagation());
+    result.same_axis_priors += c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot);
+  }
+  for (const CorrectedTarget& t : p.fresh) {
+    graph.emplace<PlanPriorFactor>(X(t.keyframe), t.target, std::vector<Eigen::Vector3d>{t.wall_normal},
+                                   PlanPriorWeights::propagation());
+  }
+  OptimizerOptions options;
+  options.linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
+  Optimizer optimizer(options);
+  optimizer.optimize(graph, values);
+
+  result.window_begin = begin;
+  result.poses = p.poses;
+  for (std::size_t k = begin; k < n; ++k) result.poses[k] = values.pose(X(k));
+  return result;
+}
+
+}  // namespace mvp

@@ -9,6 +9,7 @@
 
 namespace mvp::sim {
 
-void applyLabelNoise(const LabelNoiseParams& params, std::uint64_t seed, cv::Mat* labels);
+// `threads` only splits the work: the result is the same for any count.
+void applyLabelNoise(const LabelNoiseParams& params, std::uint64_t seed, int threads, cv::Mat* labels);
 
 }  // namespace mvp::sim

@@ -1,6 +1,7 @@
 #pragma once
 // Counter-based random numbers and lattice noise for textures and per-pixel sensor noise. Every value
 // is a pure function of (seed, coordinates), so images do not depend on thread scheduling or pixel order.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -24,11 +25,22 @@ inline std::uint64_t hash3(std::uint64_t seed, std::int64_t a, std::int64_t b, s
 // Uniform in [0, 1).
 inline double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0); }
 
-// Approximately standard normal (sum of 4 uniforms, rescaled): cheap, deterministic, good enough for
-// sensor noise.
+// Approximately standard normal from one hash: the sum of its four 16-bit fields (Irwin-Hall, n = 4),
+// rescaled. Cheap, deterministic, good enough for sensor noise.
 inline double gaussianFromHash(std::uint64_t h) {
-  const double s = unit(mix64(h)) + unit(mix64(h + 1)) + unit(mix64(h + 2)) + unit(mix64(h + 3));
-  return (s - 2.0) * 1.7320508075688772;
+  const double s = static_cast<double>((h & 0xffff) + ((h >> 16) & 0xffff) + ((h >> 32) & 0xffff) + (h >> 48));
+  return (s * (1.0 / 65536.0) - 2.0) * 1.7320508075688772;
+}
+
+// The value of lattice point (ix, iy) in [0, 1): a single multiply-xorshift round, cheaper than hash3
+// and well enough mixed for texture (several lattice lookups per pixel and octave).
+inline double latticeValue(std::uint64_t seed, std::int64_t ix, std::int64_t iy) {
+  std::uint64_t h = seed ^ (static_cast<std::uint64_t>(ix) * 0x9e3779b97f4a7c15ULL) ^
+                    (static_cast<std::uint64_t>(iy) * 0xc2b2ae3d27d4eb4fULL);
+  h ^= h >> 32;
+  h *= 0xd6e8feb86659fd93ULL;
+  h ^= h >> 29;
+  return unit(h);
 }
 
 // Smooth value noise in [0, 1) on a unit lattice.
@@ -41,10 +53,10 @@ inline double valueNoise2(std::uint64_t seed, double x, double y) {
   const double ty = y - fy;
   const double sx = tx * tx * (3 - 2 * tx);
   const double sy = ty * ty * (3 - 2 * ty);
-  const double v00 = unit(hash3(seed, ix, iy, 0));
-  const double v10 = unit(hash3(seed, ix + 1, iy, 0));
-  const double v01 = unit(hash3(seed, ix, iy + 1, 0));
-  const double v11 = unit(hash3(seed, ix + 1, iy + 1, 0));
+  const double v00 = latticeValue(seed, ix, iy);
+  const double v10 = latticeValue(seed, ix + 1, iy);
+  const double v01 = latticeValue(seed, ix, iy + 1);
+  const double v11 = latticeValue(seed, ix + 1, iy + 1);
   return (v00 + (v10 - v00) * sx) + ((v01 + (v11 - v01) * sx) - (v00 + (v10 - v00) * sx)) * sy;
 }
 
@@ -58,6 +70,26 @@ inline double fbm2(std::uint64_t seed, double x, double y, int octaves) {
     norm += amplitude;
     x *= 2.03;
     y *= 2.03;
+    amplitude *= 0.5;
+  }
+  return sum / norm;
+}
+
+// fbm2 limited by the footprint of a pixel: `cycles_per_pixel` is the first octave's frequency times the
+// pixel footprint. Octaves finer than a quarter cycle per pixel fade to their mean (they would alias into
+// noise) and those beyond half a cycle are not evaluated at all.
+inline double filteredFbm2(std::uint64_t seed, double x, double y, int octaves, double cycles_per_pixel) {
+  double sum = 0;
+  double amplitude = 0.5;
+  double norm = 0;
+  for (int o = 0; o < octaves; ++o) {
+    const double fade = std::clamp(2.0 - 4.0 * cycles_per_pixel, 0.0, 1.0);
+    norm += amplitude;
+    sum += amplitude * (fade > 0 ? 0.5 + fade * (valueNoise2(seed + static_cast<std::uint64_t>(o) * 7919, x, y) - 0.5)
+                                 : 0.5);
+    x *= 2.03;
+    y *= 2.03;
+    cycles_per_pixel *= 2.03;
     amplitude *= 0.5;
   }
   return sum / norm;

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "sim/label_noise.hpp"
+#include "sim/parallel_for.hpp"
 #include "sim/procedural_noise.hpp"
 #include "sim/semantic_classes.hpp"
 
@@ -22,6 +23,7 @@ struct CameraRays {
   int height = 0;
   std::vector<Eigen::Vector3f> bearings;   // row-major, zero for masked pixels
   std::vector<float> vignette;             // 0 for masked pixels
+  std::vector<float> pixel_angle;          // angle between neighbouring pixels' bearings (rad)
 };
 
 CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
@@ -42,7 +44,28 @@ CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
       rays.vignette[i] = static_cast<float>(1.0 - vignetting * theta * theta);
     }
   }
+  // The footprint of a pixel grows with depth by this angle; it limits the texture detail.
+  rays.pixel_angle.assign(rays.bearings.size(), 0.0f);
+  for (int v = 0; v < rays.height; ++v) {
+    for (int u = 0; u < rays.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * rays.width + u;
+      const std::size_t neighbour = u + 1 < rays.width ? i + 1 : i - 1;
+      if (rays.vignette[i] <= 0.0f || rays.vignette[neighbour] <= 0.0f) {
+        rays.pixel_angle[i] = 1.0f / static_cast<float>(camera.model->parameters().front());
+        continue;
+      }
+      rays.pixel_angle[i] = std::acos(std::clamp(rays.bearings[i].dot(rays.bearings[neighbour]), -1.0f, 1.0f));
+    }
+  }
   return rays;
+}
+
+// The plan extent of the site's geometry.
+Eigen::AlignedBox2d siteExtent(const SiteModel& model) {
+  if (model.triangles.empty()) throw Error("site renderer", "", "the site has no geometry");
+  Eigen::AlignedBox2d box;
+  for (const auto& v : model.vertices) box.extend(Eigen::Vector2d(v.x(), v.y()));
+  return box;
 }
 
 void embreeError(void*, RTCError code, const char* message) {
@@ -62,51 +85,73 @@ struct SiteRenderer::Impl {
   RenderOptions options;
   std::uint64_t seed;
 
-  Impl(const AppearanceParams& p, std::uint64_t s, double floor_z, double ceiling_z, const RenderOptions& o)
-      : appearance(p, s, floor_z, ceiling_z), params(p), options(o), seed(s) {}
+  Impl(const AppearanceParams& p, std::uint64_t s, const SiteModel& model, const RenderOptions& o)
+      : appearance(p, s, model.floor_z, model.ceiling_z, siteExtent(model)), params(p), options(o), seed(s) {}
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
   }
 
-  // Radiance, label, hit height and depth of one ray; false when it hits nothing.
-  bool trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float* radiance, std::uint8_t* label,
-             float* depth, int* wall_run) const {
+  // One pixel's result of a ray packet.
+  struct Hit {
+    float radiance = 0.0f;
+    float depth = 0.0f;
+    std::uint8_t label = coco::kVoid;
+    int wall_run = -1;
+    bool valid = false;
+  };
+
+  // Traces the up to 16 rays of a 4x4 pixel tile (`lanes[k] < 0`: no ray) from `origin` along
+  // `directions` in one Embree packet and shades every hit.
+  void traceTile(const Eigen::Vector3f& origin, const Eigen::Vector3f* directions, const int* lanes,
+                 const float* pixel_angle, Hit* hits) const {
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    for (int k = 0; k < 16; ++k) {
+      valid[k] = lanes[k] >= 0 ? -1 : 0;
+      rh.ray.org_x[k] = origin.x();
+      rh.ray.org_y[k] = origin.y();
+      rh.ray.org_z[k] = origin.z();
+      rh.ray.dir_x[k] = directions[k].x();
+      rh.ray.dir_y[k] = directions[k].y();
+      rh.ray.dir_z[k] = directions[k].z();
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+      rh.ray.mask[k] = 0xffffffffu;
+      rh.ray.flags[k] = 0;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.id[k] = static_cast<unsigned>(k);
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRayHit rh;
-    rh.ray.org_x = origin.x();
-    rh.ray.org_y = origin.y();
-    rh.ray.org_z = origin.z();
-    rh.ray.dir_x = direction.x();
-    rh.ray.dir_y = direction.y();
-    rh.ray.dir_z = direction.z();
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = 0xffffffffu;
-    rh.ray.flags = 0;
-    rh.ray.time = 0.0f;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    const TriangleTag& tag = tags[rh.hit.primID];
-    Eigen::Vector3d n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-    n.normalize();
-    if (n.dot(direction.cast<double>()) > 0) n = -n;
-    const Eigen::Vector3d p = (origin + rh.ray.tfar * direction).cast<double>();
-    *radiance = appearance.radiance(p, n, tag);
-    *label = coco::labelOf(tag.surface);
-    *depth = rh.ray.tfar;
-    *wall_run = tag.wall_run;
-    return true;
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect16(valid, scene, &context, &rh);
+    for (int k = 0; k < 16; ++k) {
+      hits[k] = Hit{};
+      if (lanes[k] < 0 || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      const TriangleTag& tag = tags[rh.hit.primID[k]];
+      const Eigen::Vector3d direction = directions[k].cast<double>();
+      Eigen::Vector3d n(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
+      n.normalize();
+      if (n.dot(direction) > 0) n = -n;
+      const double depth = rh.ray.tfar[k];
+      const Eigen::Vector3d p = origin.cast<double>() + depth * direction;
+      // A grazing view stretches the footprint along the surface.
+      const double footprint = depth * pixel_angle[k] / std::max(0.2, -n.dot(direction));
+      hits[k].radiance = appearance.radiance(p, n, tag, footprint);
+      hits[k].label = coco::labelOf(tag.surface);
+      hits[k].depth = static_cast<float>(depth);
+      hits[k].wall_run = tag.wall_run;
+      hits[k].valid = true;
+    }
   }
 };
 
 SiteRenderer::SiteRenderer(const SiteModel& model, const std::vector<RigCamera>& cameras,
                            const AppearanceParams& appearance, std::uint64_t seed, const RenderOptions& options)
-    : impl_(std::make_unique<Impl>(appearance, seed, model.floor_z, model.ceiling_z, options)) {
-  if (model.triangles.empty()) throw Error("site renderer", "", "the site has no geometry");
+    : impl_(std::make_unique<Impl>(appearance, seed, model, options)) {
   impl_->device = rtcNewDevice("threads=1");
   if (!impl_->device) throw Error("embree", "", "cannot create a device");
   rtcSetDeviceErrorFunction(impl_->device, embreeError, nullptr);
@@ -143,7 +188,6 @@ RenderedView SiteRenderer::render(std::size_t camera_index, const SE3& T_world_c
   const int height = rays.height;
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
   std::vector<float> radiance(pixels, 0.0f);
-  std::vector<float> depth(pixels, 0.0f);
   cv::Mat labels(height, width, CV_8UC1, cv::Scalar(coco::kVoid));
 
   // Motion blur averages sub-exposures along the pose change (linear in translation, slerp in rotation).
@@ -160,45 +204,57 @@ RenderedView SiteRenderer::render(std::size_t camera_index, const SE3& T_world_c
     origins.push_back(t.cast<float>());
   }
 
-  const int thread_count = std::max(1, impl.options.threads > 0 ? impl.options.threads
-                                                                : static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::vector<int>> run_pixels(static_cast<std::size_t>(thread_count),
-                                           std::vector<int>(impl.wall_run_count, 0));
-  const auto work = [&](int worker) {
-    std::vector<int>& counts = run_pixels[static_cast<std::size_t>(worker)];
-    // Interleaved rows balance the load (the image circle is wider in the middle rows).
-    for (int v = worker; v < height; v += thread_count) {
-      auto* label_row = labels.ptr<std::uint8_t>(v);
-      for (int u = 0; u < width; ++u) {
+  const int thread_count = std::max(
+      1, impl.options.threads > 0 ? impl.options.threads : static_cast<int>(std::thread::hardware_concurrency()));
+  // Wall-run pixel counts per row of tiles, summed afterwards (integers: the order does not matter).
+  const int tile_rows = (height + 3) / 4;
+  const int tile_columns = (width + 3) / 4;
+  std::vector<std::vector<int>> run_pixels(static_cast<std::size_t>(tile_rows));
+  parallelFor(tile_rows, thread_count, [&](int tr) {
+    std::vector<int>& counts = run_pixels[static_cast<std::size_t>(tr)];
+    counts.assign(impl.wall_run_count, 0);
+    int lanes[16];
+    float pixel_angle[16];
+    Eigen::Vector3f directions[16];
+    Impl::Hit hits[16];
+    for (int tc = 0; tc < tile_columns; ++tc) {
+      bool any = false;
+      for (int k = 0; k < 16; ++k) {
+        const int u = tc * 4 + k % 4;
+        const int v = tr * 4 + k / 4;
         const std::size_t i = static_cast<std::size_t>(v) * width + u;
-        if (rays.vignette[i] <= 0.0f) continue;
-        float sum = 0.0f;
-        for (int k = 0; k < sub_samples; ++k) {
-          float r = 0.0f;
-          float d = 0.0f;
-          std::uint8_t l = coco::kVoid;
-          int run = -1;
-          if (!impl.trace(origins[k], rotations[k] * rays.bearings[i], &r, &l, &d, &run)) continue;
-          sum += r;
-          if (k == 0) {
-            label_row[u] = l;
-            depth[i] = d;
-            if (run >= 0 && d >= impl.options.visibility_min_depth_m && d <= impl.options.visibility_max_depth_m) {
-              ++counts[static_cast<std::size_t>(run)];
-            }
+        lanes[k] = (u < width && v < height && rays.vignette[i] > 0.0f) ? static_cast<int>(i) : -1;
+        pixel_angle[k] = lanes[k] >= 0 ? rays.pixel_angle[i] : 0.0f;
+        any = any || lanes[k] >= 0;
+      }
+      if (!any) continue;
+      float sum[16] = {};
+      for (int s = 0; s < sub_samples; ++s) {
+        for (int k = 0; k < 16; ++k) {
+          directions[k] =
+              lanes[k] >= 0 ? Eigen::Vector3f(rotations[s] * rays.bearings[lanes[k]]) : Eigen::Vector3f::UnitZ();
+        }
+        impl.traceTile(origins[s], directions, lanes, pixel_angle, hits);
+        for (int k = 0; k < 16; ++k) {
+          if (!hits[k].valid) continue;
+          sum[k] += hits[k].radiance;
+          if (s > 0) continue;
+          labels.data[lanes[k]] = hits[k].label;
+          const float d = hits[k].depth;
+          if (hits[k].wall_run >= 0 && d >= impl.options.visibility_min_depth_m &&
+              d <= impl.options.visibility_max_depth_m) {
+            ++counts[static_cast<std::size_t>(hits[k].wall_run)];
           }
         }
-        radiance[i] = rays.vignette[i] * sum / static_cast<float>(sub_samples);
+      }
+      for (int k = 0; k < 16; ++k) {
+        if (lanes[k] >= 0) radiance[lanes[k]] = rays.vignette[lanes[k]] * sum[k] / static_cast<float>(sub_samples);
       }
     }
-  };
-  std::vector<std::thread> workers;
-  for (int w = 1; w < thread_count; ++w) workers.emplace_back(work, w);
-  work(0);
-  for (auto& worker : workers) worker.join();
+  });
 
   // Auto exposure: the camera partly compensates the scene brightness (as the real one does), so dark
-  // and bright areas stay different but neither saturates.
+  // and bright areas stay different but neither saturates. Summed in pixel order (thread-count independent).
   double total = 0;
   std::size_t valid = 0;
   for (std::size_t i = 0; i < pixels; ++i) {
@@ -213,20 +269,21 @@ RenderedView SiteRenderer::render(std::size_t camera_index, const SE3& T_world_c
   RenderedView view;
   view.image = cv::Mat(height, width, CV_8UC1, cv::Scalar(0));
   const std::uint64_t noise_seed = mix64(impl.seed ^ mix64(frame_seed * 2 + camera_index));
-  for (int v = 0; v < height; ++v) {
+  const double read_variance = impl.params.noise_sigma * impl.params.noise_sigma;
+  parallelFor(height, thread_count, [&](int v) {
     auto* row = view.image.ptr<std::uint8_t>(v);
     for (int u = 0; u < width; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
       if (rays.vignette[i] <= 0.0f) continue;
       const double level = gain * radiance[i];
-      const double sigma = std::sqrt(impl.params.noise_sigma * impl.params.noise_sigma + impl.params.shot_noise * level);
+      const double sigma = std::sqrt(read_variance + impl.params.shot_noise * level);
       const double noisy = level + sigma * gaussianFromHash(hash3(noise_seed, u, v, 7));
-      row[u] = static_cast<std::uint8_t>(std::clamp(std::lround(noisy), 0L, 255L));
+      row[u] = static_cast<std::uint8_t>(std::clamp(noisy + 0.5, 0.0, 255.0));
     }
-  }
+  });
   if (impl.params.labels) {
     view.labels = labels;
-    applyLabelNoise(impl.params.label_noise, noise_seed, &view.labels);
+    applyLabelNoise(impl.params.label_noise, noise_seed, thread_count, &view.labels);
   }
   view.wall_run_pixels.assign(impl.wall_run_count, 0);
   for (const auto& counts : run_pixels) {

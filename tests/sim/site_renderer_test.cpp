@@ -95,6 +95,19 @@ TEST(SiteRenderer, BackToBackCamerasSeeOppositeSidesAndNoiseIsDeterministic) {
   EXPECT_LT(columnPixels(back), columnPixels(front) / 4 + 3);
 }
 
+TEST(SiteRenderer, OutputIsBitIdenticalForAnyThreadCount) {
+  const Room room = makeRoom();
+  const SiteRenderer single(room.model, room.rig.rig.cameras, AppearanceParams{}, 5, {1});
+  const RenderedView reference = single.render(0, cameraInRoom(1.0), 9);
+  for (const int threads : {2, 3, 7}) {
+    const SiteRenderer multi(room.model, room.rig.rig.cameras, AppearanceParams{}, 5, {threads});
+    const RenderedView view = multi.render(0, cameraInRoom(1.0), 9);
+    EXPECT_EQ(cv::norm(reference.image, view.image, cv::NORM_INF), 0.0) << threads << " threads";
+    EXPECT_EQ(cv::norm(reference.labels, view.labels, cv::NORM_INF), 0.0) << threads << " threads";
+    EXPECT_EQ(reference.wall_run_pixels, view.wall_run_pixels) << threads << " threads";
+  }
+}
+
 TEST(SiteRenderer, LabelNoiseChangesSomeButFewLabels) {
   const Room room = makeRoom();
   AppearanceParams clean;

@@ -6,7 +6,8 @@ floorplan:
 trajectory:
   tour: {waypoints: 6, standing_s: 3.0, turn_in_place_every_s: 40.0}
 rig:
-  calibration: demo_rig/kalibr_imucam_chain.yaml
+  calibration: demo_rig/imucam.yaml
+  imu: demo_rig/imu.yaml
   resolution_scale: 0.35   # 515 x 504: rendered in about a minute on 2 cores (the default is 0.5)
   camera_rate_hz: 15.0
 duration_s: 30.0

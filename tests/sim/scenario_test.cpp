@@ -24,7 +24,8 @@ std::string writeScenario(const std::string& text) {
   return path;
 }
 
-const std::string kRig = "rig: {calibration: " + kScenarioDir + "/demo_rig/kalibr_imucam_chain.yaml}\n";
+const std::string kRig = "rig: {calibration: " + kScenarioDir + "/demo_rig/imucam.yaml, imu: " + kScenarioDir +
+                         "/demo_rig/imu.yaml}\n";
 
 std::string errorOf(const std::string& path) {
   try {
@@ -47,7 +48,7 @@ TEST(Scenario, RequiredKeysOnlyGiveTheRealisticDefaults) {
   EXPECT_GT(s.appearance.noise_sigma, 0.0);
   EXPECT_GT(s.appearance.label_noise.confusion_rate, 0.0);
   EXPECT_DOUBLE_EQ(s.imu.noise_scale, 1.0);
-  EXPECT_NE(s.rig.imu.find("kalibr_imu_chain.yaml"), std::string::npos);
+  EXPECT_NE(s.rig.imu.find("demo_rig/imu.yaml"), std::string::npos);
 }
 
 TEST(Scenario, UnknownKeyNamesFileAndKey) {

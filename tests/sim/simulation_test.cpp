@@ -23,8 +23,8 @@ const std::string kScenarios = std::string(MVP_SOURCE_DIR) + "/configs/scenarios
 std::string tinyDemo(const std::string& dir, const std::string& extra = "") {
   const std::string path = dir + "/tiny_demo.yaml";
   std::ofstream(path) << "base: " << kScenarios << "/demo.yaml\n"
-                      << "rig: {calibration: " << kScenarios << "/demo_rig/kalibr_imucam_chain.yaml, "
-                      << "resolution_scale: 0.08}\nduration_s: 6.0\n" << extra;
+                      << "rig: {calibration: " << kScenarios << "/demo_rig/imucam.yaml, imu: " << kScenarios
+                      << "/demo_rig/imu.yaml, resolution_scale: 0.08}\nduration_s: 6.0\n" << extra;
   return path;
 }
 
@@ -101,7 +101,8 @@ TEST(Simulation, ATrajectoryLeavingThePlanIsAClearError) {
   }
   const std::string path = dir + "/away.yaml";
   std::ofstream(path) << "floorplan: {generate: {seed: 1}}\ntrajectory: {tum: away.tum}\n"
-                      << "rig: {calibration: " << kScenarios << "/demo_rig/kalibr_imucam_chain.yaml}\n";
+                      << "rig: {calibration: " << kScenarios << "/demo_rig/imucam.yaml, imu: " << kScenarios
+                      << "/demo_rig/imu.yaml}\n";
   SimulateOptions options;
   options.scenario = path;
   options.out_dir = dir + "/out";

@@ -29,7 +29,7 @@ Room makeRoom() {
   Room room;
   extrudePlanWalls(plan, 0.0, 3.0, 1, &room.model);
   addFloorAndCeiling(plan, 0.0, 3.0, &room.model);
-  room.rig = loadSimRig(kRigDir + "kalibr_imucam_chain.yaml", kRigDir + "kalibr_imu_chain.yaml", "", 0.08);
+  room.rig = loadSimRig(kRigDir + "imucam.yaml", kRigDir + "imu.yaml", "", 0.08);
   return room;
 }
 

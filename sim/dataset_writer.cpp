@@ -70,8 +70,4 @@ void DatasetWriter::finish(const std::vector<std::int64_t>& frame_stamps_ns) con
   }
 }
 
-void DatasetWriter::writeTrajectory(const std::string& name, const std::vector<StampedPose>& poses) const {
-  writeTum((fs::path(dir_) / name).string(), poses);
-}
-
 }  // namespace mvp::sim

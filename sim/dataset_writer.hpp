@@ -1,6 +1,6 @@
 #pragma once
 // Writes a simulated sequence as a dataset folder of the ASL contract (docs/datasets.md): cam<i>/data.csv
-// and data/<ns>.png, optional cam<i>/labels/<ns>.png, imu0/data.csv at full precision, ground truth.
+// and data/<ns>.png, optional cam<i>/labels/<ns>.png, imu0/data.csv at full precision.
 #include <cstdint>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "core/imu.hpp"
-#include "core/io/tum.hpp"
 
 namespace mvp::sim {
 
@@ -27,7 +26,6 @@ class DatasetWriter {
   void writeFrame(std::size_t cam, std::int64_t t_ns, const cv::Mat& image, const cv::Mat& labels) const;
   // Writes cam<i>/data.csv for frames t_ns (the same stamps for every camera).
   void finish(const std::vector<std::int64_t>& frame_stamps_ns) const;
-  void writeTrajectory(const std::string& name, const std::vector<StampedPose>& poses) const;
 
  private:
   std::string dir_;

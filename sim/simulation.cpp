@@ -7,9 +7,11 @@
 #include <future>
 
 #include "core/io/json_file.hpp"
+#include "core/io/tum.hpp"
 #include "sim/dataset_writer.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulated_site.hpp"
+#include "sim/site_frames.hpp"
 #include "sim/site_renderer.hpp"
 #include "sim/walls_ground_truth.hpp"
 
@@ -65,6 +67,13 @@ nlohmann::json scenarioReport(const SimulatedSite& site, const SimulateSummary& 
 
 }  // namespace
 
+void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir) {
+  writeKalibrCalibration(site.rig.rig, (fs::path(out_dir) / "calib").string());
+  copyPlanFiles(site, out_dir);
+  writeTum((fs::path(out_dir) / "groundtruth.tum").string(), site.groundTruth());
+  writeTum((fs::path(out_dir) / "init_pose.tum").string(), {site.init_pose});
+}
+
 SimulateSummary simulateToDataset(const SimulateOptions& options) {
   const auto start = Clock::now();
   Scenario scenario = loadScenario(resolveScenarioPath(options.scenario, options.scenario_dir));
@@ -76,10 +85,7 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
   const std::size_t cameras = site.rig.rig.cameras.size();
   DatasetWriter writer(options.out_dir, cameras);
   writer.writeImu(site.imu.samples);
-  writeKalibrCalibration(site.rig.rig, (fs::path(options.out_dir) / "calib").string());
-  copyPlanFiles(site, options.out_dir);
-  writer.writeTrajectory("groundtruth.tum", site.groundTruth());
-  writer.writeTrajectory("init_pose.tum", {site.init_pose});
+  writeSiteFiles(site, options.out_dir);
 
   SimulateSummary summary;
   summary.frames = site.frame_times.size();
@@ -101,14 +107,11 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     const double scale = scenario.rig.resolution_scale;
     const int threshold = static_cast<int>(kVisiblePixelsAtHalfScale * scale * scale / 0.25);
     std::future<void> pending;
-    const double blur = scenario.appearance.motion_blur_exposure_s;
     for (std::size_t f = 0; f < site.frame_times.size(); ++f) {
       std::vector<RenderedView> views;
       std::vector<int> seen(site.model.wall_runs.size(), 0);
       for (std::size_t c = 0; c < cameras; ++c) {
-        const SE3 pose = site.cameraPose(c, site.frame_times[f]);
-        const SE3 pose_end = site.cameraPose(c, site.frame_times[f] + blur);
-        views.push_back(renderer.render(c, pose, f, blur > 0 ? &pose_end : nullptr));
+        views.push_back(renderSiteFrame(site, renderer, c, f));
         for (std::size_t r = 0; r < seen.size(); ++r) seen[r] = std::max(seen[r], views.back().wall_run_pixels[r]);
       }
       for (std::size_t r = 0; r < seen.size(); ++r) visibility.frames_seen[r] += seen[r] >= threshold ? 1 : 0;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "sim/simulated_site.hpp"
+
 namespace mvp::sim {
 
 struct SimulateOptions {
@@ -27,5 +29,9 @@ struct SimulateSummary {
 };
 
 SimulateSummary simulateToDataset(const SimulateOptions& options);
+
+// The dataset files of a site that are not sensor streams: calib/ (Kalibr files of the scaled rig and the
+// masks), the plan files, groundtruth.tum and init_pose.tum.
+void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir);
 
 }  // namespace mvp::sim

@@ -11,7 +11,8 @@ Command addRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   auto no_progress = std::make_shared<bool>(false);
   command->add_option("--config", options->config_path, "pipeline YAML (configs/*.yaml)")->required();
-  command->add_option("--dataset", options->dataset_dir, "dataset folder (ASL layout)")->required();
+  command->add_option("--dataset", options->dataset_dir,
+                      "dataset folder (ASL layout); none with a source that generates its data (simulator)");
   command->add_option("--out", options->output_dir, "run folder to write")->required();
   command->add_option("--set", options->overrides, "override a config key: a.b.c=value (repeatable)");
   command->add_flag("--no-progress", *no_progress, "no progress bar");

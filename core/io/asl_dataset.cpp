@@ -44,10 +44,6 @@ bool parseFiniteDouble(std::string_view text, double* value) {
   return ec == std::errc() && end == text.data() + text.size() && std::isfinite(*value);
 }
 
-double nanosecondsToSeconds(std::int64_t t_ns) {
-  // Whole seconds and the remainder separately, so the large part is not rounded through a product.
-  return static_cast<double>(t_ns / 1'000'000'000) + static_cast<double>(t_ns % 1'000'000'000) * 1e-9;
-}
 
 // Calls `on_row(fields, line_number)` for every line that is neither blank nor a '#' comment.
 template <typename OnRow>
@@ -132,6 +128,10 @@ std::string existingPath(const fs::path& path) {
 }
 
 }  // namespace
+
+double nanosecondsToSeconds(std::int64_t t_ns) {
+  return static_cast<double>(t_ns / 1'000'000'000) + static_cast<double>(t_ns % 1'000'000'000) * 1e-9;
+}
 
 AslDataset AslDataset::open(const std::string& dir) {
   std::error_code ec;

@@ -15,6 +15,10 @@ struct ImageRecord {
   std::string path;  // full path of the image file
 };
 
+// The dataset clock: whole seconds and the remainder separately, so the large part is not rounded
+// through a product (IMU stamps are read this way).
+double nanosecondsToSeconds(std::int64_t t_ns);
+
 class AslDataset {
  public:
   // `dir` holds cam0/, cam1/, imu0/, ... directly or under mav0/ (EuRoC). Throws mvp::Error naming the

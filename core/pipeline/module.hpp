@@ -55,6 +55,11 @@ class SourceModule : public Module {
   // Length of the input in seconds (first to last camera frame).
   virtual double sequenceDuration() const = 0;
   virtual std::size_t framesProduced() const = 0;
+  // A source that generates its input instead of reading a dataset folder (the simulator) builds it here,
+  // after configure and before start, writes the dataset files the run reads besides the messages
+  // (calib/, plan files, init_pose.tum, groundtruth.tum) into a folder under `run_dir` and returns that
+  // folder, which the run then uses as its dataset. Sources that read a dataset return nothing.
+  virtual std::optional<std::string> generateDataset(const std::string& /*run_dir*/) { return std::nullopt; }
 };
 
 using ModuleRegistry = Registry<Module>;

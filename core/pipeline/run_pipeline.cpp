@@ -78,27 +78,34 @@ nlohmann::json runPipeline(const RunOptions& options) {
   PipelineGraph graph(root);
   config.rejectUnusedKeys();
 
-  // 2. Inputs.
-  if (!fs::is_directory(options.dataset_dir)) throw Error(options.dataset_dir, "", "dataset folder not found");
-  Rig rig = resolveRig(options.dataset_dir, calibration, imu_file, mask_dir);
+  // 2. Inputs: the dataset folder, or the one the source generates.
+  std::error_code ec;
+  fs::create_directories(options.output_dir, ec);
+  if (!fs::is_directory(options.output_dir)) throw Error(options.output_dir, "", "cannot create the run folder");
+  std::string dataset_dir = options.dataset_dir;
+  if (const std::optional<std::string> generated = graph.source().generateDataset(options.output_dir)) {
+    if (!dataset_dir.empty()) {
+      throw Error(options.config_path, "", "source '" + graph.source().name() + "' generates its data: run without a dataset");
+    }
+    dataset_dir = *generated;
+  } else if (dataset_dir.empty()) {
+    throw Error(options.config_path, "", "source '" + graph.source().name() + "' reads a dataset: a dataset folder is needed");
+  }
+  if (!fs::is_directory(dataset_dir)) throw Error(dataset_dir, "", "dataset folder not found");
+  Rig rig = resolveRig(dataset_dir, calibration, imu_file, mask_dir);
   if (rotate_180) {
     for (RigCamera& camera : rig.cameras) rotateCamera180(&camera);
   }
   RunContext context;
-  context.dataset_dir = options.dataset_dir;
+  context.dataset_dir = dataset_dir;
   context.output_dir = options.output_dir;
   context.rig = &rig;
-  context.init_pose = readInitPose(options.dataset_dir);
-
-  std::error_code ec;
-  fs::create_directories(options.output_dir, ec);
-  if (!fs::is_directory(options.output_dir)) throw Error(options.output_dir, "", "cannot create the run folder");
+  context.init_pose = readInitPose(dataset_dir);
   config.write((fs::path(options.output_dir) / "config.yaml").string());
 
   // 3. Run.
   spdlog::info("running {} modules ({}) on {}", graph.moduleNames().size(),
-               threads == 0 ? "deterministic, single thread" : std::to_string(threads) + " threads",
-               options.dataset_dir);
+               threads == 0 ? "deterministic, single thread" : std::to_string(threads) + " threads", dataset_dir);
   const auto start = std::chrono::steady_clock::now();
   graph.start(context);
   graph.run(threads, options.show_progress);
@@ -125,7 +132,7 @@ nlohmann::json runPipeline(const RunOptions& options) {
   report["modules"] = modules;
   report["threads"] = threads;
   report["config"] = options.config_path;
-  report["dataset"] = options.dataset_dir;
+  report["dataset"] = dataset_dir;
   writeJsonFile((fs::path(options.output_dir) / "run.json").string(), report);
   spdlog::info("{} frames, {:.2f} s of data in {:.2f} s (real-time factor {:.3f})",
                report["frames"].get<std::size_t>(), duration_s, wall_s, report["realtime_factor"].get<double>());

@@ -12,7 +12,7 @@ namespace mvp {
 
 struct RunOptions {
   std::string config_path;
-  std::string dataset_dir;
+  std::string dataset_dir;  // empty when the pipeline's source generates its data (simulator)
   std::string output_dir;
   std::vector<std::string> overrides;  // "a.b.c=value"
   bool show_progress = true;

@@ -30,7 +30,7 @@ struct PlanSource {
 
 struct TourParams {
   double speed_mps = 1.0;         // walking speed
-  double standing_s = 4.0;        // standing still at the start (IMU initialization)
+  double standing_s = 6.0;        // standing still at the start, past the 5 s anchoring time of init_pose.tum
   double head_turn_deg = 25.0;    // amplitude of looking around while walking
   double turn_in_place_every_s = 25.0;
   int waypoints = 8;              // random room/corridor points visited

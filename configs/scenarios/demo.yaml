@@ -4,7 +4,8 @@ description: 30 s tour through the generated construction site (no external data
 floorplan:
   generate: {seed: 7, width_m: 30.0, depth_m: 20.0}
 trajectory:
-  tour: {waypoints: 6, standing_s: 3.0, turn_in_place_every_s: 40.0}
+  # Standing still past the anchoring time (init_pose.tum, 5 s): an anchored run starts at rest.
+  tour: {waypoints: 6, standing_s: 6.0, turn_in_place_every_s: 40.0}
 rig:
   calibration: demo_rig/imucam.yaml
   imu: demo_rig/imu.yaml

@@ -95,6 +95,17 @@ TEST(SiteRenderer, BackToBackCamerasSeeOppositeSidesAndNoiseIsDeterministic) {
   EXPECT_LT(columnPixels(back), columnPixels(front) / 4 + 3);
 }
 
+TEST(SiteRenderer, CeilingIsInTheLowerHalfAsInRawHiltiFrames) {
+  const Room room = makeRoom();
+  const SiteRenderer renderer(room.model, room.rig.rig.cameras, AppearanceParams{}, 1, {1});
+  const RenderedView view = renderer.render(0, cameraInRoom(0.5), 0);
+  const int half = view.labels.rows / 2;
+  const cv::Mat ceiling = view.labels == coco::kCeiling;
+  const int upper = cv::countNonZero(ceiling.rowRange(0, half));
+  const int lower = cv::countNonZero(ceiling.rowRange(half, ceiling.rows));
+  EXPECT_GT(lower, 3 * upper + 10);
+}
+
 TEST(SiteRenderer, OutputIsBitIdenticalForAnyThreadCount) {
   const Room room = makeRoom();
   const SiteRenderer single(room.model, room.rig.rig.cameras, AppearanceParams{}, 5, {1});

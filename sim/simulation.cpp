@@ -9,6 +9,7 @@
 #include "core/io/json_file.hpp"
 #include "core/io/tum.hpp"
 #include "sim/dataset_writer.hpp"
+#include "sim/measurement_simulation.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulated_site.hpp"
 #include "sim/site_frames.hpp"
@@ -128,6 +129,11 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     summary.render_seconds = secondsSince(render_start);
   }
   writer.finish(options.render ? stamps : std::vector<std::int64_t>{});
+  if (options.measurements) {
+    MeasurementOptions measurement_options;
+    measurement_options.seed = scenario.seed;
+    writeMeasurements(simulateMeasurements(site, measurement_options), options.out_dir);
+  }
   writeJsonFile((fs::path(options.out_dir) / "walls_gt.json").string(),
                 wallsGroundTruth(site.planned, site.as_built, site.model, visibility));
   summary.total_seconds = secondsSince(start);

@@ -17,6 +17,7 @@ struct SimulateOptions {
   std::optional<double> duration_s;      // overrides the scenario's
   int threads = 0;                       // rendering threads; 0 = all cores
   bool render = true;                    // false: everything but the images (fast, for tests)
+  bool measurements = false;             // also landmarks.csv and observations.csv (measurement_simulation)
 };
 
 struct SimulateSummary {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "sim/embree_scene.hpp"
 #include "sim/label_noise.hpp"
 #include "sim/parallel_for.hpp"
 #include "sim/procedural_noise.hpp"
@@ -62,21 +63,15 @@ CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
 
 // The plan extent of the site's geometry.
 Eigen::AlignedBox2d siteExtent(const SiteModel& model) {
-  if (model.triangles.empty()) throw Error("site renderer", "", "the site has no geometry");
   Eigen::AlignedBox2d box;
   for (const auto& v : model.vertices) box.extend(Eigen::Vector2d(v.x(), v.y()));
   return box;
 }
 
-void embreeError(void*, RTCError code, const char* message) {
-  throw Error("embree", "", "error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : ""));
-}
-
 }  // namespace
 
 struct SiteRenderer::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
+  EmbreeScene scene;
   std::vector<TriangleTag> tags;
   std::size_t wall_run_count = 0;
   std::vector<CameraRays> cameras;
@@ -86,11 +81,11 @@ struct SiteRenderer::Impl {
   std::uint64_t seed;
 
   Impl(const AppearanceParams& p, std::uint64_t s, const SiteModel& model, const RenderOptions& o)
-      : appearance(p, s, model.floor_z, model.ceiling_z, siteExtent(model)), params(p), options(o), seed(s) {}
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
+      : scene(model),
+        appearance(p, s, model.floor_z, model.ceiling_z, siteExtent(model)),
+        params(p),
+        options(o),
+        seed(s) {}
 
   // One pixel's result of a ray packet.
   struct Hit {
@@ -127,7 +122,7 @@ struct SiteRenderer::Impl {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect16(valid, scene, &context, &rh);
+    rtcIntersect16(valid, scene.handle(), &context, &rh);
     for (int k = 0; k < 16; ++k) {
       hits[k] = Hit{};
       if (lanes[k] < 0 || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -152,26 +147,6 @@ struct SiteRenderer::Impl {
 SiteRenderer::SiteRenderer(const SiteModel& model, const std::vector<RigCamera>& cameras,
                            const AppearanceParams& appearance, std::uint64_t seed, const RenderOptions& options)
     : impl_(std::make_unique<Impl>(appearance, seed, model, options)) {
-  impl_->device = rtcNewDevice("threads=1");
-  if (!impl_->device) throw Error("embree", "", "cannot create a device");
-  rtcSetDeviceErrorFunction(impl_->device, embreeError, nullptr);
-  impl_->scene = rtcNewScene(impl_->device);
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), model.vertices.size()));
-  for (std::size_t i = 0; i < model.vertices.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = model.vertices[i][k];
-  }
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(unsigned), model.triangles.size()));
-  for (std::size_t i = 0; i < model.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(model.triangles[i][k]);
-  }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(impl_->scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(impl_->scene);
   impl_->tags = model.tags;
   impl_->wall_run_count = model.wall_runs.size();
   for (const RigCamera& camera : cameras) impl_->cameras.push_back(precomputeRays(camera, appearance.vignetting));

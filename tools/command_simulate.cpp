@@ -39,6 +39,8 @@ Command addSimulateCommand(CLI::App& app) {
   command->add_option("--duration", *duration, "override the scenario's duration (s)")->check(CLI::PositiveNumber);
   command->add_option("--threads", options->threads, "rendering threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   command->add_flag("--no-images", *no_images, "write IMU, ground truth and plan files only");
+  command->add_flag("--measurements", options->measurements,
+                    "also write landmarks.csv and observations.csv (landmarks and their noisy projections)");
   command->add_option("--contact-sheet", *sheet, "also write a PNG of a few frames of both cameras with labels");
   return {command, [options, seed, duration, no_images, sheet] {
             options->seed = *seed;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/io/asl_dataset.hpp"
@@ -90,6 +91,38 @@ TEST(Simulation, SameSeedSameDataAndSeedOverrideChangesIt) {
   };
   EXPECT_EQ(imu("a"), imu("b"));
   EXPECT_NE(imu("a"), imu("c"));
+}
+
+TEST(Simulation, MeasurementsAreWrittenAsLandmarksAndObservations) {
+  const std::string dir = test::scratchDir();
+  SimulateOptions options;
+  options.scenario = tinyDemo(dir);
+  options.render = false;
+  options.measurements = true;
+  options.out_dir = dir + "/m";
+  simulateToDataset(options);
+  std::ifstream landmarks(options.out_dir + "/landmarks.csv");
+  std::ifstream observations(options.out_dir + "/observations.csv");
+  std::string line;
+  std::getline(landmarks, line);
+  EXPECT_EQ(line, "id,x,y,z,surface");
+  std::size_t landmark_count = 0;
+  while (std::getline(landmarks, line)) ++landmark_count;
+  std::getline(observations, line);
+  EXPECT_EQ(line, "#timestamp [ns],camera,landmark,u,v");
+  std::size_t observation_count = 0;
+  while (std::getline(observations, line)) {
+    std::stringstream fields(line);
+    std::string t_ns, camera, landmark;
+    std::getline(fields, t_ns, ',');
+    std::getline(fields, camera, ',');
+    std::getline(fields, landmark, ',');
+    EXPECT_LT(std::stoul(landmark), landmark_count);
+    EXPECT_LT(std::stoul(camera), 2u);
+    ++observation_count;
+  }
+  EXPECT_GT(landmark_count, 500u);
+  EXPECT_GT(observation_count, 1000u);
 }
 
 TEST(Simulation, ATrajectoryLeavingThePlanIsAClearError) {

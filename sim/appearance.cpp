@@ -206,6 +206,10 @@ double SiteAppearance::areaBrightness(double x, double y) const {
   return a + ty * (b - a);
 }
 
+float SiteAppearance::exterior(const Eigen::Vector3d& direction) const {
+  return static_cast<float>(2.4 + 0.8 * std::max(0.0, direction.z()));
+}
+
 float SiteAppearance::radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const TriangleTag& tag,
                                double footprint) const {
   if (tag.surface == Surface::Lamp) return 1.6f;

@@ -21,6 +21,9 @@ class SiteAppearance {
   // Radiance seen at world point `p` on a surface with unit normal `n` (facing the camera) and `tag`;
   // `footprint` is the pixel's size on the surface (m), which limits the texture detail.
   float radiance(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const TriangleTag& tag, double footprint) const;
+  // Daylight seen along world `direction` through a facade opening: several times the indoor radiance,
+  // so it saturates as the windows do in the real frames, a little brighter towards the sky.
+  float exterior(const Eigen::Vector3d& direction) const;
 
 
   // Ceiling strip-light layout shared with the geometry (lamps are boxes at these positions).

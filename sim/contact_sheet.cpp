@@ -22,6 +22,7 @@ cv::Vec3b colourOf(unsigned char label) {
     case coco::kCardboard: return {200, 60, 200};     // magenta: clutter
     case coco::kFence: return {255, 255, 0};          // cyan: props, scaffolds, pipes
     case coco::kLight: return {255, 255, 255};
+    case coco::kWindow: return {255, 200, 255};       // pale pink: outside, through windows
     default: return {0, 0, 0};
   }
 }

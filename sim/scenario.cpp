@@ -108,6 +108,8 @@ void readBuilding(const ConfigNode& n, BuildingParams* b) {
   b->ceiling_height_m = n.getInRange("ceiling_height_m", b->ceiling_height_m, 2.2, 10.0);
   b->door_width_m = n.getInRange("door_width_m", b->door_width_m, 0.6, 3.0);
   b->door_height_m = n.getInRange("door_height_m", b->door_height_m, 1.8, b->ceiling_height_m);
+  b->window_sill_m = n.getInRange("window_sill_m", b->window_sill_m, 0.0, b->ceiling_height_m);
+  b->window_head_m = n.getInRange("window_head_m", b->window_head_m, b->window_sill_m, b->ceiling_height_m);
 }
 
 void readAsBuilt(const ConfigNode& n, AsBuiltParams* a) {

@@ -59,6 +59,8 @@ struct BuildingParams {
   double ceiling_height_m = 3.0;
   double door_width_m = 1.0;
   double door_height_m = 2.1;
+  double window_sill_m = 0.9;   // above the floor (procedural site's facade windows)
+  double window_head_m = 2.3;
 };
 
 struct AsBuiltParams {

@@ -11,6 +11,7 @@
 #include "sim/plan_extrusion.hpp"
 #include "sim/site_generator.hpp"
 #include "sim/tour_generator.hpp"
+#include "sim/window_cuts.hpp"
 
 namespace mvp::sim {
 namespace {
@@ -21,7 +22,9 @@ constexpr double kImuMargin_s = 0.2;           // IMU data before the first and 
 
 void loadPlan(const Scenario& s, const std::string& work_dir, SimulatedSite* site) {
   if (s.floorplan.generate) {
-    site->plan_path = writeGeneratedSite(generateSite(*s.floorplan.generate), work_dir);
+    const GeneratedSite generated = generateSite(*s.floorplan.generate);
+    site->plan_path = writeGeneratedSite(generated, work_dir);
+    site->windows = generated.windows;
   } else {
     site->plan_path = s.floorplan.path;
   }
@@ -130,7 +133,8 @@ void buildGeometry(const Scenario& s, SimulatedSite* site) {
   site->doors = cutDoors(path, s.building.door_width_m, &site->as_built);
   const double z0 = s.building.floor_z_m;
   const double z1 = z0 + s.building.ceiling_height_m;
-  extrudePlanWalls(site->as_built, z0, z1, s.seed, &site->model);
+  extrudePlanWalls(cutWindows(site->as_built, site->windows), z0, z1, s.seed, &site->model);
+  addSillsAndLintels(site->windows, s.building, &site->model);
   addFloorAndCeiling(site->as_built, z0, z1, &site->model);
   site->furnishing = furnishSite(site->as_built, path, site->doors, s.building, s.as_built, s.seed, &site->model);
 }

@@ -12,6 +12,7 @@
 #include "sim/scenario.hpp"
 #include "sim/sim_rig.hpp"
 #include "sim/site_furnishing.hpp"
+#include "sim/site_generator.hpp"
 #include "sim/site_model.hpp"
 #include "sim/smooth_trajectory.hpp"
 
@@ -29,6 +30,7 @@ struct SimulatedSite {
   SynthesizedImu imu;
   SiteModel model;
   std::vector<DoorCut> doors;
+  std::vector<PlanRectangle> windows;    // facade openings of a procedural site (empty for real plans)
   FurnishingCounts furnishing;
   int removed_faces = 0;
   int offset_faces = 0;

@@ -47,11 +47,21 @@ GeneratedSite generateSite(const GeneratedSiteParams& p) {
   site.extent_x_m = W + 2 * kMargin_m;
   site.extent_y_m = D + 2 * kMargin_m;
 
-  // Facade (windows are drawn closed, as on masks_with_windows plans).
+  // Facade (windows are drawn closed, as on masks_with_windows plans), with 1.5 m windows every 3.6 m
+  // along every side, kept 1.2 m from the corners.
   addRect(&site, x0, y0, x0 + W, y0 + t, GeneratedLayer::Exterior);
   addRect(&site, x0, y0 + D - t, x0 + W, y0 + D, GeneratedLayer::Exterior);
   addRect(&site, x0, y0, x0 + t, y0 + D, GeneratedLayer::Exterior);
   addRect(&site, x0 + W - t, y0, x0 + W, y0 + D, GeneratedLayer::Exterior);
+  const double half_window = 0.75;
+  for (double x = x0 + 1.8; x + half_window < x0 + W - 1.2; x += 3.6) {
+    site.windows.push_back({x - half_window, y0, x + half_window, y0 + t, GeneratedLayer::Exterior});
+    site.windows.push_back({x - half_window, y0 + D - t, x + half_window, y0 + D, GeneratedLayer::Exterior});
+  }
+  for (double y = y0 + 1.8; y + half_window < y0 + D - 1.2; y += 3.6) {
+    site.windows.push_back({x0, y - half_window, x0 + t, y + half_window, GeneratedLayer::Exterior});
+    site.windows.push_back({x0 + W - t, y - half_window, x0 + W, y + half_window, GeneratedLayer::Exterior});
+  }
 
   // Corridor along x, off-centre, with rooms on both sides.
   const double corridor_y = y0 + D * (0.42 + 0.12 * uniform(rng));

@@ -20,6 +20,9 @@ struct PlanRectangle {
 
 struct GeneratedSite {
   std::vector<PlanRectangle> solids;
+  // Window openings through the facade (not drawn on the plan, which shows windows closed as the
+  // masks_with_windows plans do; the 3D site cuts them between sill and head height).
+  std::vector<PlanRectangle> windows;
   double extent_x_m = 0;   // raster size (building + margin)
   double extent_y_m = 0;
 };

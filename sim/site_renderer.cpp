@@ -125,9 +125,16 @@ struct SiteRenderer::Impl {
     rtcIntersect16(valid, scene.handle(), &context, &rh);
     for (int k = 0; k < 16; ++k) {
       hits[k] = Hit{};
-      if (lanes[k] < 0 || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const TriangleTag& tag = tags[rh.hit.primID[k]];
+      if (lanes[k] < 0) continue;
       const Eigen::Vector3d direction = directions[k].cast<double>();
+      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {  // left the building through an opening
+        hits[k].radiance = appearance.exterior(direction);
+        hits[k].label = coco::kWindow;
+        hits[k].depth = std::numeric_limits<float>::infinity();
+        hits[k].valid = true;
+        continue;
+      }
+      const TriangleTag& tag = tags[rh.hit.primID[k]];
       Eigen::Vector3d n(rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]);
       n.normalize();
       if (n.dot(direction) > 0) n = -n;

@@ -14,6 +14,8 @@ blur, no supersampling), both cameras at 736x720 (`resolution_scale` 0.5), all c
 pair. CPU is the whole process (all threads). Targets (issue #6): >= 10 pairs/s rendering, >= 5 with PNGs.
 The machine is shared, so the load average is part of the result: on 2 cores a load of 4 halves the
 throughput; CPU per pair is the load-independent number (2 cores / CPU per pair bounds the unloaded rate).
+Before the packet renderer (one rtcIntersect1 ray per pixel, full texture octaves everywhere, serial label
+noise; 2026-12-13, load 7-9): 1.36 pairs/s rendering, 1.33 with PNGs.
 """
 
 

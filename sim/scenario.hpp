@@ -30,7 +30,7 @@ struct PlanSource {
 
 struct TourParams {
   double speed_mps = 1.0;         // walking speed
-  double standing_s = 4.0;        // standing still at the start (IMU initialization)
+  double standing_s = 6.0;        // standing still at the start, past the 5 s anchoring time of init_pose.tum
   double head_turn_deg = 25.0;    // amplitude of looking around while walking
   double turn_in_place_every_s = 25.0;
   int waypoints = 8;              // random room/corridor points visited
@@ -59,6 +59,8 @@ struct BuildingParams {
   double ceiling_height_m = 3.0;
   double door_width_m = 1.0;
   double door_height_m = 2.1;
+  double window_sill_m = 0.9;   // above the floor (procedural site's facade windows)
+  double window_head_m = 2.3;
 };
 
 struct AsBuiltParams {

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "sim/simulated_site.hpp"
+
 namespace mvp::sim {
 
 struct SimulateOptions {
@@ -15,6 +17,7 @@ struct SimulateOptions {
   std::optional<double> duration_s;      // overrides the scenario's
   int threads = 0;                       // rendering threads; 0 = all cores
   bool render = true;                    // false: everything but the images (fast, for tests)
+  bool measurements = false;             // also landmarks.csv and observations.csv (measurement_simulation)
 };
 
 struct SimulateSummary {
@@ -27,5 +30,9 @@ struct SimulateSummary {
 };
 
 SimulateSummary simulateToDataset(const SimulateOptions& options);
+
+// The dataset files of a site that are not sensor streams: calib/ (Kalibr files of the scaled rig and the
+// masks), the plan files, groundtruth.tum and init_pose.tum.
+void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir);
 
 }  // namespace mvp::sim

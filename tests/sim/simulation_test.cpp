@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/io/asl_dataset.hpp"
@@ -23,8 +24,8 @@ const std::string kScenarios = std::string(MVP_SOURCE_DIR) + "/configs/scenarios
 std::string tinyDemo(const std::string& dir, const std::string& extra = "") {
   const std::string path = dir + "/tiny_demo.yaml";
   std::ofstream(path) << "base: " << kScenarios << "/demo.yaml\n"
-                      << "rig: {calibration: " << kScenarios << "/demo_rig/kalibr_imucam_chain.yaml, "
-                      << "resolution_scale: 0.08}\nduration_s: 6.0\n" << extra;
+                      << "rig: {calibration: " << kScenarios << "/demo_rig/imucam.yaml, imu: " << kScenarios
+                      << "/demo_rig/imu.yaml, resolution_scale: 0.08}\nduration_s: 6.0\n" << extra;
   return path;
 }
 
@@ -92,6 +93,38 @@ TEST(Simulation, SameSeedSameDataAndSeedOverrideChangesIt) {
   EXPECT_NE(imu("a"), imu("c"));
 }
 
+TEST(Simulation, MeasurementsAreWrittenAsLandmarksAndObservations) {
+  const std::string dir = test::scratchDir();
+  SimulateOptions options;
+  options.scenario = tinyDemo(dir);
+  options.render = false;
+  options.measurements = true;
+  options.out_dir = dir + "/m";
+  simulateToDataset(options);
+  std::ifstream landmarks(options.out_dir + "/landmarks.csv");
+  std::ifstream observations(options.out_dir + "/observations.csv");
+  std::string line;
+  std::getline(landmarks, line);
+  EXPECT_EQ(line, "id,x,y,z,surface");
+  std::size_t landmark_count = 0;
+  while (std::getline(landmarks, line)) ++landmark_count;
+  std::getline(observations, line);
+  EXPECT_EQ(line, "#timestamp [ns],camera,landmark,u,v");
+  std::size_t observation_count = 0;
+  while (std::getline(observations, line)) {
+    std::stringstream fields(line);
+    std::string t_ns, camera, landmark;
+    std::getline(fields, t_ns, ',');
+    std::getline(fields, camera, ',');
+    std::getline(fields, landmark, ',');
+    EXPECT_LT(std::stoul(landmark), landmark_count);
+    EXPECT_LT(std::stoul(camera), 2u);
+    ++observation_count;
+  }
+  EXPECT_GT(landmark_count, 500u);
+  EXPECT_GT(observation_count, 1000u);
+}
+
 TEST(Simulation, ATrajectoryLeavingThePlanIsAClearError) {
   const std::string dir = test::scratchDir();
   // A replay far outside the generated site's extent.
@@ -101,7 +134,8 @@ TEST(Simulation, ATrajectoryLeavingThePlanIsAClearError) {
   }
   const std::string path = dir + "/away.yaml";
   std::ofstream(path) << "floorplan: {generate: {seed: 1}}\ntrajectory: {tum: away.tum}\n"
-                      << "rig: {calibration: " << kScenarios << "/demo_rig/kalibr_imucam_chain.yaml}\n";
+                      << "rig: {calibration: " << kScenarios << "/demo_rig/imucam.yaml, imu: " << kScenarios
+                      << "/demo_rig/imu.yaml}\n";
   SimulateOptions options;
   options.scenario = path;
   options.out_dir = dir + "/out";

@@ -29,7 +29,7 @@ Room makeRoom() {
   Room room;
   extrudePlanWalls(plan, 0.0, 3.0, 1, &room.model);
   addFloorAndCeiling(plan, 0.0, 3.0, &room.model);
-  room.rig = loadSimRig(kRigDir + "kalibr_imucam_chain.yaml", kRigDir + "kalibr_imu_chain.yaml", "", 0.08);
+  room.rig = loadSimRig(kRigDir + "imucam.yaml", kRigDir + "imu.yaml", "", 0.08);
   return room;
 }
 
@@ -93,6 +93,30 @@ TEST(SiteRenderer, BackToBackCamerasSeeOppositeSidesAndNoiseIsDeterministic) {
   const RenderedView back = renderer.render(1, T_cam1, 0);
   EXPECT_GT(columnPixels(front), 5);
   EXPECT_LT(columnPixels(back), columnPixels(front) / 4 + 3);
+}
+
+TEST(SiteRenderer, CeilingIsInTheLowerHalfAsInRawHiltiFrames) {
+  const Room room = makeRoom();
+  const SiteRenderer renderer(room.model, room.rig.rig.cameras, AppearanceParams{}, 1, {1});
+  const RenderedView view = renderer.render(0, cameraInRoom(0.5), 0);
+  const int half = view.labels.rows / 2;
+  const cv::Mat ceiling = view.labels == coco::kCeiling;
+  const int upper = cv::countNonZero(ceiling.rowRange(0, half));
+  const int lower = cv::countNonZero(ceiling.rowRange(half, ceiling.rows));
+  EXPECT_GT(lower, 3 * upper + 10);
+}
+
+TEST(SiteRenderer, OutputIsBitIdenticalForAnyThreadCount) {
+  const Room room = makeRoom();
+  const SiteRenderer single(room.model, room.rig.rig.cameras, AppearanceParams{}, 5, {1});
+  const RenderedView reference = single.render(0, cameraInRoom(1.0), 9);
+  for (const int threads : {2, 3, 7}) {
+    const SiteRenderer multi(room.model, room.rig.rig.cameras, AppearanceParams{}, 5, {threads});
+    const RenderedView view = multi.render(0, cameraInRoom(1.0), 9);
+    EXPECT_EQ(cv::norm(reference.image, view.image, cv::NORM_INF), 0.0) << threads << " threads";
+    EXPECT_EQ(cv::norm(reference.labels, view.labels, cv::NORM_INF), 0.0) << threads << " threads";
+    EXPECT_EQ(reference.wall_run_pixels, view.wall_run_pixels) << threads << " threads";
+  }
 }
 
 TEST(SiteRenderer, LabelNoiseChangesSomeButFewLabels) {

@@ -29,7 +29,8 @@ const std::string kConfigs = kSource + "/configs/dead_reckoning.yaml," + kSource
 void writeScenarios(const std::string& dir) {
   const std::string common = "base: " + kSource + "/configs/scenarios/demo.yaml\n" +
                              "rig:\n  calibration: " + kSource +
-                             "/configs/scenarios/demo_rig/kalibr_imucam_chain.yaml\n"
+                             "/configs/scenarios/demo_rig/imucam.yaml\n  imu: " + kSource +
+                             "/configs/scenarios/demo_rig/imu.yaml\n"
                              "  resolution_scale: 0.06\n  camera_rate_hz: 5.0\n"
                              "init_pose_time_offset_s: 1.0\n";
   std::ofstream(dir + "/tiny_demo.yaml") << common << "trajectory:\n  tour: {standing_s: 1.0}\n";

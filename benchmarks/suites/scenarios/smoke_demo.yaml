@@ -2,6 +2,7 @@
 base: ../../../configs/scenarios/demo.yaml
 rig:
   # Relative paths resolve beside this file, not beside the base: the demo's rig is named again.
-  calibration: ../../../configs/scenarios/demo_rig/kalibr_imucam_chain.yaml
+  calibration: ../../../configs/scenarios/demo_rig/imucam.yaml
+  imu: ../../../configs/scenarios/demo_rig/imu.yaml
   resolution_scale: 0.1   # 147 x 144
   camera_rate_hz: 10.0

@@ -5,6 +5,7 @@ floorplan:
 trajectory:
   tour: {waypoints: 4, standing_s: 3.0, speed_mps: 0.8}
 rig:
-  calibration: ../../../configs/scenarios/demo_rig/kalibr_imucam_chain.yaml
+  calibration: ../../../configs/scenarios/demo_rig/imucam.yaml
+  imu: ../../../configs/scenarios/demo_rig/imu.yaml
   resolution_scale: 0.1
   camera_rate_hz: 10.0

@@ -1,0 +1,33 @@
+#pragma once
+// A keyframe: one rig frame kept in the map, with the body (IMU) state, the features of every camera,
+// which map point each keypoint observes, and the IMU preintegrated from the previous keyframe (the
+// link the inertial factors of local BA are made of).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/geometry/se3.hpp"
+#include "core/imu_strapdown.hpp"
+#include "factors/imu_preintegrator.hpp"
+#include "frontend/features/camera_features.hpp"
+#include "frontend/map/map_ids.hpp"
+
+namespace mvp {
+
+struct KeyFrame {
+  KeyFrameId id = 0;
+  double t = 0.0;  // IMU clock, seconds
+  SE3 T_world_imu;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  ImuBias bias;
+  std::vector<CameraFeatures> cameras;  // index = rig camera
+  // points[c][k]: the map point keypoint k of camera c observes, if any. Kept by the Map.
+  std::vector<std::vector<std::optional<MapPointId>>> points;
+  std::optional<KeyFrameId> previous;
+  std::shared_ptr<const ImuPreintegrator> preintegration;  // previous -> this; null for the first keyframe
+
+  // Pose of rig camera `camera` in the world.
+  SE3 T_world_cam(const SE3& T_imu_cam) const { return T_world_imu * T_imu_cam; }
+};
+
+}  // namespace mvp

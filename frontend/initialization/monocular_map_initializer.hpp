@@ -1,0 +1,48 @@
+#pragma once
+// The first map from two rig frames seen by one camera: window matching with the gyro's rotation,
+// two-view relative pose and triangulation on bearings, then two keyframes and their points in the map.
+// Scale: the camera's baseline between the two frames is 1 (two_view_initializer's convention) until
+// inertial initialization makes the map metric; the body poses are the camera poses composed with the
+// calibrated T_imu_cam, whose metric lever arm is therefore slightly off scale until then.
+//
+// The caller holds the map's unique lock (see map.hpp).
+#include <string>
+#include <vector>
+
+#include "frontend/initialization/two_view_initializer.hpp"
+#include "frontend/map/map.hpp"
+#include "frontend/matching/two_view_matcher.hpp"
+
+namespace mvp {
+
+struct MonocularMapInitializerParams {
+  int camera = 0;  // the rig camera that initializes
+  WindowMatcherParams matcher;
+  TwoViewInitializerParams two_view;
+
+  // Keys: camera, matcher {..}, two_view {..}; all optional.
+  static MonocularMapInitializerParams fromConfig(const ConfigNode& node);
+};
+
+struct RigFrame {
+  double t = 0.0;                       // IMU clock
+  std::vector<CameraFeatures> cameras;  // index = rig camera
+};
+
+struct MonocularMapInitResult {
+  bool success = false;
+  std::string failure;
+  KeyFrameId first = 0;
+  KeyFrameId second = 0;
+  std::size_t matches = 0;
+  std::size_t points = 0;
+};
+
+// `dR_imu` is the gyro's rotation from a to b (R_world_imu_a^T R_world_imu_b, e.g. the preintegrated
+// delta R; identity without an IMU); `T_world_imu_a` anchors the first keyframe. On failure the map is
+// left unchanged.
+MonocularMapInitResult initializeMonocularMap(Map& map, const RigFrame& a, const RigFrame& b, const Rig& rig,
+                                              const Eigen::Matrix3d& dR_imu, const SE3& T_world_imu_a,
+                                              const MonocularMapInitializerParams& params);
+
+}  // namespace mvp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
 #include <utility>
 
 #include "core/error.hpp"
@@ -154,6 +155,24 @@ void Map::updateNormalAndDistances(MapPointId id, const Rig& rig) {
   const int level = features.keypoints[static_cast<std::size_t>(point.reference.keypoint)].octave;
   point.max_distance = distance * features.pyramid.scale(level);
   point.min_distance = point.max_distance / features.pyramid.scale(features.pyramid.levels - 1);
+}
+
+std::vector<std::pair<KeyFrameId, int>> Map::covisibleKeyFrames(KeyFrameId id, int min_shared) const {
+  std::map<KeyFrameId, std::set<MapPointId>> shared;
+  for (const auto& camera : keyFrame(id).points) {
+    for (const auto& point : camera) {
+      if (!point) continue;
+      for (const Observation& o : mapPoint(*point).observations) {
+        if (o.keyframe != id) shared[o.keyframe].insert(*point);
+      }
+    }
+  }
+  std::vector<std::pair<KeyFrameId, int>> result;
+  for (const auto& [other, points] : shared) {
+    if (static_cast<int>(points.size()) >= min_shared) result.emplace_back(other, static_cast<int>(points.size()));
+  }
+  std::stable_sort(result.begin(), result.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  return result;
 }
 
 const KeyFrame& Map::keyFrame(KeyFrameId id) const {

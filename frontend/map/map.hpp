@@ -54,6 +54,11 @@ class Map {
   // Mean viewing direction and scale range (from the reference observation's distance and level).
   void updateNormalAndDistances(MapPointId point, const Rig& rig);
 
+  // Keyframes sharing at least `min_shared` map points with `keyframe` (itself excluded), most shared
+  // first, ties by id: the local window of tracking and local BA. Computed from the observations on each
+  // call (no cached covisibility graph to keep consistent).
+  std::vector<std::pair<KeyFrameId, int>> covisibleKeyFrames(KeyFrameId keyframe, int min_shared = 1) const;
+
   bool hasKeyFrame(KeyFrameId id) const { return keyframes_.count(id) > 0; }
   bool hasMapPoint(MapPointId id) const { return points_.count(id) > 0; }
   const KeyFrame& keyFrame(KeyFrameId id) const;

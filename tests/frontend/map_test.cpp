@@ -128,6 +128,26 @@ TEST(Map, FusionMovesObservationsAndErasingAKeyFrameUnlinksIt) {
   EXPECT_EQ(map.keyFrame(c).previous, a);  // the inertial chain skips the erased keyframe
 }
 
+TEST(Map, CovisibleKeyFramesAreOrderedBySharedPoints) {
+  const Rig rig = twoCameraRig();
+  Map map;
+  const KeyFrameId a = map.addKeyFrame(keyFrameAt(0.0, 6));
+  const KeyFrameId b = map.addKeyFrame(keyFrameAt(1.0, 6, a));
+  const KeyFrameId c = map.addKeyFrame(keyFrameAt(2.0, 6, b));
+  map.addKeyFrame(keyFrameAt(3.0, 6, c));  // shares nothing
+  // a-b share three points (one seen by both cameras of b: counted once), a-c one.
+  for (int k = 0; k < 3; ++k) {
+    const MapPointId p = map.addMapPoint(Eigen::Vector3d(k, 0, 5), {a, 0, k}, rig);
+    map.addObservation(p, {b, 0, k});
+    if (k == 0) map.addObservation(p, {b, 1, 0});
+    if (k == 2) map.addObservation(p, {c, 0, 2});
+  }
+  using Shared = std::vector<std::pair<KeyFrameId, int>>;
+  EXPECT_EQ(map.covisibleKeyFrames(a), (Shared{{b, 3}, {c, 1}}));
+  EXPECT_EQ(map.covisibleKeyFrames(a, 2), (Shared{{b, 3}}));
+  EXPECT_EQ(map.covisibleKeyFrames(c), (Shared{{a, 1}, {b, 1}}));
+}
+
 TEST(Atlas, NewMapsBecomeActiveAndIdsStayUniqueAcrossMaps) {
   Atlas atlas;
   EXPECT_THROW(atlas.activeMap(), Error);

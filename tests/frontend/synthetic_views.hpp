@@ -15,7 +15,7 @@ namespace mvp::test {
 
 inline Rig syntheticRig() {
   const std::string dir = std::string(MVP_SOURCE_DIR) + "/configs/scenarios/demo_rig/";
-  Rig rig = loadKalibrRig(dir + "kalibr_imucam_chain.yaml", dir + "kalibr_imu_chain.yaml");
+  Rig rig = loadKalibrRig(dir + "imucam.yaml", dir + "imu.yaml");
   for (RigCamera& camera : rig.cameras) {
     camera.model = std::make_shared<KannalaBrandt>(800, 800, std::array<double, 4>{200.0, 200.0, 400.0, 400.0},
                                                    std::array<double, 4>{0.03, -0.015, 0.002, -0.0004});

@@ -4,6 +4,7 @@
 #include <optional>
 #include <set>
 
+#include "backend/factor_error.hpp"
 #include "backend/factor_graph.hpp"
 #include "backend/optimizer.hpp"
 #include "backend/values.hpp"
@@ -11,18 +12,6 @@
 #include "factors/reprojection_factor.hpp"
 
 namespace mvp {
-namespace {
-
-// Whitened squared error of a two-key factor at the values, or nullopt when its point does not project.
-std::optional<double> chi2(const Factor& factor, const Values& values) {
-  const std::unique_ptr<ceres::CostFunction> cost = factor.costFunction();
-  const double* blocks[] = {values.data(factor.keys()[0]), values.data(factor.keys()[1])};
-  Eigen::Vector2d r;
-  if (!cost->Evaluate(blocks, r.data(), nullptr) || !r.allFinite()) return std::nullopt;
-  return r.squaredNorm();
-}
-
-}  // namespace
 
 LocalBundleAdjustmentParams LocalBundleAdjustmentParams::fromConfig(const ConfigNode& node) {
   LocalBundleAdjustmentParams p;
@@ -83,7 +72,7 @@ LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<K
                                                          Eigen::Vector2d(kp.pt.x, kp.pt.y),
                                                          params.pixel_sigma * features.pyramid.scale(kp.octave));
       factor->setLoss(RobustLoss::huber(huber));
-      if (chi2(*factor, values)) {
+      if (whitenedSquaredError(*factor, values)) {
         links.push_back({id, o, graph.add(std::move(factor)), nullptr});
       } else {
         links.push_back({id, o, std::nullopt, std::move(factor)});
@@ -108,7 +97,7 @@ LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<K
 
   std::set<MapPointId> touched;
   for (const Link& link : links) {
-    const std::optional<double> e = chi2(link.in_graph ? graph.factor(*link.in_graph) : *link.aside, values);
+    const std::optional<double> e = whitenedSquaredError(link.in_graph ? graph.factor(*link.in_graph) : *link.aside, values);
     if (e && *e <= params.chi2_threshold) continue;
     // The point may already be gone with its last observation.
     if (!map.hasMapPoint(link.point)) continue;

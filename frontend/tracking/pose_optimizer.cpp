@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "backend/factor_error.hpp"
 #include "backend/factor_graph.hpp"
 #include "backend/optimizer.hpp"
 #include "backend/values.hpp"
@@ -19,14 +20,6 @@ std::unique_ptr<ReprojectionFactor> makeFactor(const Rig& rig, const PoseObserva
                                               params.pixel_sigma * pyramid.scale(o.level), params.residual);
 }
 
-// Whitened squared error of the factor at the values, or nullopt when the point does not project.
-std::optional<double> chi2(const Factor& factor, const Values& values) {
-  const std::unique_ptr<ceres::CostFunction> cost = factor.costFunction();
-  const double* blocks[] = {values.data(factor.keys()[0]), values.data(factor.keys()[1])};
-  Eigen::Vector2d r;
-  if (!cost->Evaluate(blocks, r.data(), nullptr) || !r.allFinite()) return std::nullopt;
-  return r.squaredNorm();
-}
 
 }  // namespace
 
@@ -59,7 +52,7 @@ PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const st
   PoseOptimizationResult result;
   result.inliers.assign(observations.size(), true);
   // Observations whose point does not project at the start cannot enter the first round.
-  for (std::size_t i = 0; i < factors.size(); ++i) result.inliers[i] = chi2(*factors[i], values).has_value();
+  for (std::size_t i = 0; i < factors.size(); ++i) result.inliers[i] = whitenedSquaredError(*factors[i], values).has_value();
 
   OptimizerOptions options;
   options.linear_solver = ceres::DENSE_QR;  // one 6-DoF block: dense is fastest
@@ -81,7 +74,7 @@ PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const st
     if (used < 3) throw Error("pose optimization", "", "fewer than 3 usable observations (" + std::to_string(used) + ")");
     optimizer.optimize(graph, values);
     for (std::size_t i = 0; i < factors.size(); ++i) {
-      const std::optional<double> e = chi2(*factors[i], values);
+      const std::optional<double> e = whitenedSquaredError(*factors[i], values);
       result.inliers[i] = e && *e < params.chi2_threshold;
     }
   }

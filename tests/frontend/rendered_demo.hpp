@@ -7,6 +7,7 @@
 #include "sim/scenario.hpp"
 #include "sim/simulated_site.hpp"
 #include "sim/site_renderer.hpp"
+#include "tests/support/shared_data.hpp"
 
 namespace mvp::test {
 
@@ -27,8 +28,9 @@ inline const RenderedDemo& renderedDemo() {
     sim::Scenario scenario = sim::loadScenario(std::string(MVP_SOURCE_DIR) + "/configs/scenarios/demo.yaml");
     scenario.rig.resolution_scale = 0.3;
     scenario.duration_s = 8.0;
-    const std::filesystem::path dir = std::filesystem::path(MVP_BINARY_DIR) / "test_scratch" / "rendered_demo";
-    std::filesystem::create_directories(dir);
+    // The site's plan files are written here; ctest runs tests of one binary in parallel processes, so each
+    // process needs its own folder.
+    const std::filesystem::path dir = test::scratchDir();
     RenderedDemo d;
     d.site = std::make_unique<sim::SimulatedSite>(sim::buildSimulatedSite(scenario, dir.string()));
     sim::RenderOptions options;

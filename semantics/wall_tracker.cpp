@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/pose4dof.hpp"
+
 namespace mvp {
 namespace {
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 Eigen::Vector2d horizontalNormal(const VerticalPlane& plane) { return plane.normal().head<2>(); }
 
@@ -35,9 +35,8 @@ bool WallTracker::sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0
   if (std::abs(wrapAngle(plane.azimuth - wall.plane.azimuth)) > params_.angle_tolerance_deg * M_PI / 180.0) {
     return false;
   }
-  const Eigen::Vector2d mid = 0.5 * (p0 + p1);
-  if (std::abs(horizontalNormal(wall.plane).dot(mid) - wall.plane.distance) > params_.distance_tolerance_m) return false;
   const Eigen::Vector2d n = horizontalNormal(wall.plane);
+  if (std::abs(n.dot(0.5 * (p0 + p1)) - wall.plane.distance) > params_.distance_tolerance_m) return false;
   const Eigen::Vector2d along(-n.y(), n.x());
   const auto [a0, a1] = interval(p0, p1, along);
   const auto [b0, b1] = interval(wall.p0, wall.p1, along);

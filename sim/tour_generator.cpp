@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "core/geometry/pose4dof.hpp"
 
 namespace mvp::sim {
 namespace {
@@ -134,8 +135,6 @@ std::vector<Eigen::Vector2d> smoothAndResample(const std::vector<Eigen::Vector2d
   }
   return out;
 }
-
-double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 

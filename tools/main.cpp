@@ -1,5 +1,6 @@
 // mvp_slam: the command line of MVP-SLAM. Every failure ends in one line on stderr and a non-zero exit.
 #include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("mvp_slam"));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   spdlog::set_level(verbose ? spdlog::level::debug : quiet ? spdlog::level::warn : spdlog::level::info);
+  // SPDLOG_LEVEL=trace (spdlog's own variable) overrides, for the per-frame tracking log.
+  spdlog::cfg::load_env_levels();
 
   try {
     for (const auto& command : commands) {

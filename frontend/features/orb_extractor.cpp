@@ -119,14 +119,32 @@ std::vector<int> OrbExtractor::levelBudgets() const {
   return budgets;
 }
 
+// The erosion with the margin's disc costs more than FAST on the whole level, and the mask of a camera
+// never changes: each level's mask is made once and kept.
+cv::Mat OrbExtractor::levelMask(const cv::Mat& valid_mask, const cv::Size& image_size, int level,
+                                const cv::Size& size) const {
+  const std::lock_guard lock(mask_cache_mutex_);
+  const MaskKey key{valid_mask.data, image_size.width, image_size.height, level};
+  if (const auto it = mask_cache_.find(key); it != mask_cache_.end()) return it->second;
+  const cv::Mat full_mask = valid_mask.empty() ? cv::Mat(image_size, CV_8UC1, cv::Scalar(255)) : valid_mask;
+  cv::Mat level_mask;
+  cv::resize(full_mask, level_mask, size, 0, 0, cv::INTER_NEAREST);
+  // Eroding with a zero border keeps keypoints away from both the lens edge and the image border.
+  const cv::Mat margin_kernel = cv::getStructuringElement(
+      cv::MORPH_ELLIPSE, cv::Size(2 * params_.edge_margin_px + 1, 2 * params_.edge_margin_px + 1));
+  cv::erode(level_mask, level_mask, margin_kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  // The cache holds the full mask too, so its data pointer (the key) cannot be reused by another mask.
+  mask_cache_.emplace(key, level_mask);
+  if (!valid_mask.empty()) mask_owners_.push_back(valid_mask);
+  return level_mask;
+}
+
 CameraFeatures OrbExtractor::extract(const cv::Mat& image, const RigCamera& camera, int camera_index) const {
   const CameraModel& model = *camera.model;
   if (image.type() != CV_8UC1 || image.cols != model.width() || image.rows != model.height()) {
     throw Error(camera.name, "", "feature extraction needs an 8-bit grayscale image of the camera's size " +
                                      std::to_string(model.width()) + "x" + std::to_string(model.height()));
   }
-  const cv::Mat full_mask =
-      camera.valid_mask.empty() ? cv::Mat(image.size(), CV_8UC1, cv::Scalar(255)) : camera.valid_mask;
 
   CameraFeatures features;
   features.camera = camera_index;
@@ -136,18 +154,13 @@ CameraFeatures OrbExtractor::extract(const cv::Mat& image, const RigCamera& came
   // One level at a time; descriptors from OpenCV's ORB on that level alone (its own pyramid unused).
   const cv::Ptr<cv::ORB> orb = cv::ORB::create(params_.features_per_camera, 1.2f, 1, params_.edge_margin_px, 0, 2,
                                                cv::ORB::HARRIS_SCORE, 2 * kPatchRadius + 1);
-  const cv::Mat margin_kernel = cv::getStructuringElement(
-      cv::MORPH_ELLIPSE, cv::Size(2 * params_.edge_margin_px + 1, 2 * params_.edge_margin_px + 1));
   cv::Mat level_image = image;
   for (int level = 0; level < params_.pyramid.levels; ++level) {
     const double scale = params_.pyramid.scale(level);
     const cv::Size size(cvRound(image.cols / scale), cvRound(image.rows / scale));
     if (size.width <= 2 * params_.edge_margin_px || size.height <= 2 * params_.edge_margin_px) break;
     if (level > 0) cv::resize(image, level_image, size, 0, 0, cv::INTER_LINEAR);
-    cv::Mat level_mask;
-    cv::resize(full_mask, level_mask, size, 0, 0, cv::INTER_NEAREST);
-    // Eroding with a zero border keeps keypoints away from both the lens edge and the image border.
-    cv::erode(level_mask, level_mask, margin_kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    const cv::Mat level_mask = levelMask(camera.valid_mask, image.size(), level, size);
 
     std::vector<cv::KeyPoint> keypoints =
         distribute(cellCandidates(level_image, level_mask, params_), budgets[static_cast<std::size_t>(level)]);

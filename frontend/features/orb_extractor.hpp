@@ -8,7 +8,11 @@
 // take the budget of the rest of the image. Orientation is the intensity centroid; descriptors are
 // OpenCV's ORB on the level image. Keypoints stay `edge_margin_px` away from the mask border, so no
 // descriptor patch reaches into the black ring outside the lens.
+#include <map>
+#include <mutex>
 #include <opencv2/core.hpp>
+#include <tuple>
+#include <vector>
 
 #include "core/config/config.hpp"
 #include "core/rig.hpp"
@@ -42,8 +46,15 @@ class OrbExtractor {
  private:
   // The level's budget under a geometric share (levels shrink by scale^2 in area, by scale in budget).
   std::vector<int> levelBudgets() const;
+  // The camera's validity mask (empty = all valid) at `level`, eroded by the edge margin; cached per
+  // mask and level.
+  cv::Mat levelMask(const cv::Mat& valid_mask, const cv::Size& image_size, int level, const cv::Size& size) const;
 
   OrbExtractorParams params_;
+  using MaskKey = std::tuple<const unsigned char*, int, int, int>;
+  mutable std::mutex mask_cache_mutex_;
+  mutable std::map<MaskKey, cv::Mat> mask_cache_;
+  mutable std::vector<cv::Mat> mask_owners_;
 };
 
 }  // namespace mvp

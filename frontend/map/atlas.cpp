@@ -19,6 +19,12 @@ Map& Atlas::activeMap() {
   return *active_;
 }
 
+const Map& Atlas::activeMap() const {
+  const std::lock_guard lock(mutex_);
+  if (!active_) throw Error("atlas", "", "there is no active map yet");
+  return *active_;
+}
+
 void Atlas::setActiveMap(MapId id) {
   Map& chosen = map(id);
   const std::lock_guard lock(mutex_);

@@ -22,6 +22,7 @@ class Atlas {
   Map& createMap();
   // The active map; throws mvp::Error when there is none yet.
   Map& activeMap();
+  const Map& activeMap() const;
   void setActiveMap(MapId id);
   Map& map(MapId id);
   std::size_t mapCount() const;

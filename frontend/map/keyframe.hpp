@@ -24,7 +24,9 @@ struct KeyFrame {
   // points[c][k]: the map point keypoint k of camera c observes, if any. Kept by the Map.
   std::vector<std::vector<std::optional<MapPointId>>> points;
   std::optional<KeyFrameId> previous;
-  std::shared_ptr<const ImuPreintegrator> preintegration;  // previous -> this; null for the first keyframe
+  // previous -> this; null for the first keyframe. Shared with the inertial factors, which reintegrate it
+  // after a large bias change.
+  std::shared_ptr<ImuPreintegrator> preintegration;
 
   // Pose of rig camera `camera` in the world.
   SE3 T_world_cam(const SE3& T_imu_cam) const { return T_world_imu * T_imu_cam; }

@@ -9,6 +9,8 @@
 #include "backend/optimizer.hpp"
 #include "backend/values.hpp"
 #include "core/error.hpp"
+#include "factors/bias_random_walk_factor.hpp"
+#include "factors/imu_preintegration_factor.hpp"
 #include "factors/reprojection_factor.hpp"
 
 namespace mvp {
@@ -18,99 +20,210 @@ LocalBundleAdjustmentParams LocalBundleAdjustmentParams::fromConfig(const Config
   p.pixel_sigma = node.getInRange<double>("pixel_sigma", p.pixel_sigma, 0.01, 100.0);
   p.chi2_threshold = node.getInRange<double>("chi2_threshold", p.chi2_threshold, 0.1, 1000.0);
   p.max_iterations = node.getInRange<int>("max_iterations", p.max_iterations, 1, 1000);
+  p.reintegrate_bias_change = node.getInRange<double>("reintegrate_bias_change", p.reintegrate_bias_change, 0.0, 1.0);
   return p;
 }
 
-LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window, const Rig& rig,
-                                                   const LocalBundleAdjustmentParams& params) {
-  const std::set<KeyFrameId> free(window.begin(), window.end());
-  std::set<MapPointId> points;
-  for (const KeyFrameId id : free) {
-    for (const auto& camera : map.keyFrame(id).points) {
-      for (const auto& point : camera) {
-        if (point) points.insert(*point);
+namespace {
+
+// The visual half of a bundle adjustment: the points the free keyframes observe, the observers outside
+// the window (fixed), and one reprojection factor per observation.
+class VisualTerms {
+ public:
+  VisualTerms(Map& map, const std::set<KeyFrameId>& free, const Rig& rig, const LocalBundleAdjustmentParams& params)
+      : map_(map), rig_(rig), params_(params) {
+    for (const KeyFrameId id : free) {
+      if (!map.hasKeyFrame(id)) throw Error("local bundle adjustment", "", "keyframe " + std::to_string(id) + " is not in the map");
+      for (const auto& camera : map.keyFrame(id).points) {
+        for (const auto& point : camera) {
+          if (point) points_.insert(*point);
+        }
+      }
+    }
+    for (const MapPointId id : points_) {
+      for (const Observation& o : map.mapPoint(id).observations) {
+        if (!free.count(o.keyframe)) fixed_observers_.insert(o.keyframe);
       }
     }
   }
-  std::set<KeyFrameId> fixed;
-  for (const MapPointId id : points) {
-    for (const Observation& o : map.mapPoint(id).observations) {
-      if (!free.count(o.keyframe)) fixed.insert(o.keyframe);
+
+  const std::set<KeyFrameId>& fixedObservers() const { return fixed_observers_; }
+  const std::set<MapPointId>& points() const { return points_; }
+
+  // Inserts the fixed observers (unless already in `values`) and the points, and adds the factors.
+  // An observation whose point does not project at the start (the edge of the field of view) is kept
+  // out of the solve and only judged after it.
+  void addTo(FactorGraph& graph, Values& values) {
+    for (const KeyFrameId id : fixed_observers_) {
+      if (values.contains(X(id))) continue;
+      values.insertPose(X(id), map_.keyFrame(id).T_world_imu);
+      graph.fix(X(id));
+    }
+    const double huber = std::sqrt(params_.chi2_threshold);
+    for (const MapPointId id : points_) {
+      const MapPoint& point = map_.mapPoint(id);
+      values.insertPoint(L(id), point.position);
+      for (const Observation& o : point.observations) {
+        const CameraFeatures& features = map_.keyFrame(o.keyframe).cameras[static_cast<std::size_t>(o.camera)];
+        const cv::KeyPoint& kp = features.keypoints[static_cast<std::size_t>(o.keypoint)];
+        auto factor = std::make_unique<ReprojectionFactor>(X(o.keyframe), L(id), rig_.camera(static_cast<std::size_t>(o.camera)),
+                                                           Eigen::Vector2d(kp.pt.x, kp.pt.y),
+                                                           params_.pixel_sigma * features.pyramid.scale(kp.octave));
+        factor->setLoss(RobustLoss::huber(huber));
+        if (whitenedSquaredError(*factor, values)) {
+          links_.push_back({id, o, graph.add(std::move(factor)), nullptr});
+        } else {
+          links_.push_back({id, o, std::nullopt, std::move(factor)});
+        }
+      }
     }
   }
-  if (fixed.empty() && free.size() < 2) {
-    throw Error("local bundle adjustment", "", "nothing holds the gauge: one keyframe and no fixed observer");
+
+  // Writes the points back, erases the observations above the chi-square threshold and refreshes the
+  // touched points. Returns how many observations were removed.
+  std::size_t writeBack(const FactorGraph& graph, const Values& values) {
+    for (const MapPointId id : points_) map_.mapPoint(id).position = values.point(L(id));
+    std::set<MapPointId> touched;
+    std::size_t removed = 0;
+    for (const Link& link : links_) {
+      const std::optional<double> e = whitenedSquaredError(link.in_graph ? graph.factor(*link.in_graph) : *link.aside, values);
+      if (e && *e <= params_.chi2_threshold) continue;
+      // The point may already be gone with its last observation.
+      if (!map_.hasMapPoint(link.point)) continue;
+      map_.eraseObservation(link.point, link.observation);
+      ++removed;
+      touched.insert(link.point);
+    }
+    for (const MapPointId id : points_) {
+      if (map_.hasMapPoint(id)) map_.updateNormalAndDistances(id, rig_);
+    }
+    for (const MapPointId id : touched) {
+      if (map_.hasMapPoint(id)) map_.updateDescriptor(id);
+    }
+    return removed;
   }
 
-  Values values;
-  FactorGraph graph;
-  for (const KeyFrameId id : free) values.insertPose(X(id), map.keyFrame(id).T_world_imu);
-  for (const KeyFrameId id : fixed) {
-    values.insertPose(X(id), map.keyFrame(id).T_world_imu);
-    graph.fix(X(id));
-  }
-  // Without fixed observers the oldest window keyframe holds the gauge.
-  if (fixed.empty()) graph.fix(X(*free.begin()));
+  std::size_t observations() const { return links_.size(); }
 
-  // Every observation, with its factor in the graph or, when its point does not project at the start
-  // (at the edge of the field of view), kept aside and only judged after the solve.
+ private:
   struct Link {
     MapPointId point;
     Observation observation;
     std::optional<FactorId> in_graph;
     std::unique_ptr<Factor> aside;
   };
-  std::vector<Link> links;
-  const double huber = std::sqrt(params.chi2_threshold);
-  for (const MapPointId id : points) {
-    const MapPoint& point = map.mapPoint(id);
-    values.insertPoint(L(id), point.position);
-    for (const Observation& o : point.observations) {
-      const CameraFeatures& features = map.keyFrame(o.keyframe).cameras[static_cast<std::size_t>(o.camera)];
-      const cv::KeyPoint& kp = features.keypoints[static_cast<std::size_t>(o.keypoint)];
-      auto factor = std::make_unique<ReprojectionFactor>(X(o.keyframe), L(id), rig.camera(static_cast<std::size_t>(o.camera)),
-                                                         Eigen::Vector2d(kp.pt.x, kp.pt.y),
-                                                         params.pixel_sigma * features.pyramid.scale(kp.octave));
-      factor->setLoss(RobustLoss::huber(huber));
-      if (whitenedSquaredError(*factor, values)) {
-        links.push_back({id, o, graph.add(std::move(factor)), nullptr});
-      } else {
-        links.push_back({id, o, std::nullopt, std::move(factor)});
-      }
-    }
-  }
+  Map& map_;
+  const Rig& rig_;
+  const LocalBundleAdjustmentParams& params_;
+  std::set<MapPointId> points_;
+  std::set<KeyFrameId> fixed_observers_;
+  std::vector<Link> links_;
+};
 
+OptimizationSummary solve(const FactorGraph& graph, Values& values, int max_iterations) {
   OptimizerOptions options;
-  options.max_iterations = params.max_iterations;
+  options.max_iterations = max_iterations;
   Optimizer optimizer(options);
-  const OptimizationSummary solved = optimizer.optimize(graph, values);
+  return optimizer.optimize(graph, values);
+}
 
+}  // namespace
+
+LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window, const Rig& rig,
+                                                   const LocalBundleAdjustmentParams& params) {
+  const std::set<KeyFrameId> free(window.begin(), window.end());
+  VisualTerms visual(map, free, rig, params);
+  if (visual.fixedObservers().empty() && free.size() < 2) {
+    throw Error("local bundle adjustment", "", "nothing holds the gauge: one keyframe and no fixed observer");
+  }
+  Values values;
+  FactorGraph graph;
+  for (const KeyFrameId id : free) values.insertPose(X(id), map.keyFrame(id).T_world_imu);
+  // Without fixed observers the two oldest window keyframes hold the gauge: one fixes the frame, the
+  // second the scale (with one alone the scale would be free and drift with every solve).
+  std::size_t held = 0;
+  if (visual.fixedObservers().empty()) {
+    for (auto it = free.begin(); it != free.end() && held < 2; ++it, ++held) graph.fix(X(*it));
+  }
+  visual.addTo(graph, values);
+
+  const OptimizationSummary solved = solve(graph, values, params.max_iterations);
   LocalBundleAdjustmentSummary summary;
-  summary.keyframes_optimized = free.size() - (fixed.empty() ? 1 : 0);
-  summary.keyframes_fixed = fixed.empty() ? 1 : fixed.size();
-  summary.points = points.size();
-  summary.observations = links.size();
+  summary.keyframes_optimized = free.size() - held;
+  summary.keyframes_fixed = held > 0 ? held : visual.fixedObservers().size();
+  summary.points = visual.points().size();
+  summary.observations = visual.observations();
   summary.initial_cost = solved.initial_cost;
   summary.final_cost = solved.final_cost;
   for (const KeyFrameId id : free) map.keyFrame(id).T_world_imu = values.pose(X(id));
-  for (const MapPointId id : points) map.mapPoint(id).position = values.point(L(id));
+  summary.observations_removed = visual.writeBack(graph, values);
+  return summary;
+}
 
-  std::set<MapPointId> touched;
-  for (const Link& link : links) {
-    const std::optional<double> e = whitenedSquaredError(link.in_graph ? graph.factor(*link.in_graph) : *link.aside, values);
-    if (e && *e <= params.chi2_threshold) continue;
-    // The point may already be gone with its last observation.
-    if (!map.hasMapPoint(link.point)) continue;
-    map.eraseObservation(link.point, link.observation);
-    ++summary.observations_removed;
-    touched.insert(link.point);
+LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window,
+                                                           const Rig& rig, const LocalBundleAdjustmentParams& params) {
+  if (window.empty()) throw Error("local inertial bundle adjustment", "", "empty window");
+  const std::set<KeyFrameId> free(window.begin(), window.end());
+  VisualTerms visual(map, free, rig, params);
+  Values values;
+  FactorGraph graph;
+  const auto insertState = [&](KeyFrameId id) {
+    const KeyFrame& kf = map.keyFrame(id);
+    values.insertPose(X(id), kf.T_world_imu);
+    values.insertVelocity(V(id), kf.velocity);
+    values.insertBias(B(id), kf.bias);
+  };
+  for (const KeyFrameId id : window) insertState(id);
+
+  const KeyFrame& first = map.keyFrame(window.front());
+  std::optional<KeyFrameId> before;
+  if (first.previous && map.hasKeyFrame(*first.previous) && first.preintegration) {
+    before = *first.previous;
+    insertState(*before);
+    graph.fix(X(*before));
+    graph.fix(V(*before));
+    graph.fix(B(*before));
+  } else {
+    graph.fix(X(window.front()));
   }
-  for (const MapPointId id : points) {
-    if (map.hasMapPoint(id)) map.updateNormalAndDistances(id, rig);
+
+  LocalBundleAdjustmentSummary summary;
+  for (std::size_t k = 0; k < window.size(); ++k) {
+    const KeyFrame& kf = map.keyFrame(window[k]);
+    const bool linked_to_window = k > 0;
+    if (!linked_to_window && !before) continue;
+    const KeyFrameId previous = linked_to_window ? window[k - 1] : *before;
+    if (!kf.previous || *kf.previous != previous || !kf.preintegration) {
+      throw Error("local inertial bundle adjustment", "",
+                  "keyframe " + std::to_string(kf.id) + " is not the IMU successor of keyframe " + std::to_string(previous));
+    }
+    const ImuBias& linearization = map.keyFrame(previous).bias;
+    if (kf.preintegration->biasChange(linearization) > params.reintegrate_bias_change) {
+      kf.preintegration->reintegrate(linearization);
+    }
+    graph.emplace<ImuPreintegrationFactor>(std::vector<Key>{X(previous), V(previous), B(previous), X(kf.id), V(kf.id)},
+                                           kf.preintegration);
+    const PreintegrationParams& noise = kf.preintegration->params();
+    graph.emplace<BiasRandomWalkFactor>(B(previous), B(kf.id), kf.preintegration->result().dt, noise.gyro_random_walk,
+                                        noise.accel_random_walk);
+    ++summary.inertial_factors;
   }
-  for (const MapPointId id : touched) {
-    if (map.hasMapPoint(id)) map.updateDescriptor(id);
+  visual.addTo(graph, values);
+
+  const OptimizationSummary solved = solve(graph, values, params.max_iterations);
+  summary.keyframes_optimized = window.size() - (before ? 0 : 1);
+  summary.keyframes_fixed = visual.fixedObservers().size() + 1;
+  summary.points = visual.points().size();
+  summary.observations = visual.observations();
+  summary.initial_cost = solved.initial_cost;
+  summary.final_cost = solved.final_cost;
+  for (const KeyFrameId id : window) {
+    KeyFrame& kf = map.keyFrame(id);
+    kf.T_world_imu = values.pose(X(id));
+    kf.velocity = values.velocity(V(id));
+    kf.bias = values.bias(B(id));
   }
+  summary.observations_removed = visual.writeBack(graph, values);
   return summary;
 }
 

@@ -1,15 +1,24 @@
 #pragma once
-// Visual local bundle adjustment through the backend: the poses of a window of keyframes and every point
-// they observe are optimized; the other keyframes that observe those points take part with fixed poses
-// (they hold the gauge, and the scale of a map not yet inertial). Reprojection factors for every
-// observation in every rig camera (pose X(kf) * T_imu_cam), Huber loss; afterwards observations with a
-// chi-square above the threshold (or whose point no longer projects) are removed from the map.
+// Local bundle adjustment through the backend, visual and visual-inertial.
 //
-// The caller holds the map's unique lock. (The thread-safety plan's copy / solve unlocked / write back
-// split is the next step once local mapping runs in its own thread; see docs/frontend.md.)
+// Visual: the poses of a window of keyframes and every point they observe are optimized; the other
+// keyframes that observe those points take part with fixed poses (they hold the gauge, and the scale of
+// a map not yet inertial). Reprojection factors for every observation in every rig camera (pose
+// X(kf) * T_imu_cam), Huber loss; afterwards observations with a chi-square above the threshold (or
+// whose point no longer projects) are removed from the map.
+//
+// Visual-inertial (ORB-SLAM3's LocalInertialBA): the window is a run of consecutive keyframes whose
+// poses, velocities and biases are free; each is tied to its previous keyframe by the
+// imu_preintegration and bias_random_walk factors. The keyframe before the window enters with its
+// whole state fixed (it holds position and yaw, gravity holds roll and pitch); without one (the window
+// starts at the map's first keyframe, the full inertial BA after initialization) the first pose is
+// fixed. Points and fixed observers as in the visual case.
+//
+// The caller holds the map's unique lock.
 #include <vector>
 
 #include "core/config/config.hpp"
+#include "factors/imu_preintegrator.hpp"
 #include "frontend/map/map.hpp"
 
 namespace mvp {
@@ -18,8 +27,11 @@ struct LocalBundleAdjustmentParams {
   double pixel_sigma = 1.0;       // at level 0 (ORB-SLAM3)
   double chi2_threshold = 5.991;  // ORB-SLAM3, 2 DoF at 95 %
   int max_iterations = 10;        // ORB-SLAM3 monocular local BA
+  // Inertial: a keyframe's preintegration is integrated again when the bias it was linearized about
+  // moved more than this (rad/s or m/s^2, max component) from the estimate.
+  double reintegrate_bias_change = 0.01;
 
-  // Keys: pixel_sigma, chi2_threshold, max_iterations; all optional.
+  // Keys: pixel_sigma, chi2_threshold, max_iterations, reintegrate_bias_change; all optional.
   static LocalBundleAdjustmentParams fromConfig(const ConfigNode& node);
 };
 
@@ -29,6 +41,7 @@ struct LocalBundleAdjustmentSummary {
   std::size_t points = 0;
   std::size_t observations = 0;
   std::size_t observations_removed = 0;
+  std::size_t inertial_factors = 0;
   double initial_cost = 0.0;
   double final_cost = 0.0;
 };
@@ -37,5 +50,11 @@ struct LocalBundleAdjustmentSummary {
 // keyframe outside the window observes the window's points and the window has fewer than two keyframes).
 LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window, const Rig& rig,
                                                    const LocalBundleAdjustmentParams& params);
+
+// `window`: keyframes in time order, each one's `previous` the one before it (the first's may lie
+// outside the window). Every window keyframe but a first without predecessor needs its preintegration.
+// Throws mvp::Error otherwise.
+LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window,
+                                                           const Rig& rig, const LocalBundleAdjustmentParams& params);
 
 }  // namespace mvp

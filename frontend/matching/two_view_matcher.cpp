@@ -93,15 +93,23 @@ double epipolarAngle(const Eigen::Vector3d& f_a, const Eigen::Vector3d& f_b, con
 std::vector<BearingMatch> matchAlongEpipolar(const CameraFeatures& a, const CameraFeatures& b, const SE3& T_b_a,
                                              const EpipolarMatcherParams& params, const std::vector<bool>* skip_a,
                                              const std::vector<bool>* skip_b) {
-  const double max_angle = params.max_angle_deg * std::numbers::pi / 180.0;
+  // epipolarAngle(f_a, f_b) <= max_angle, without its asin: |n . f_b| <= sin(max_angle) |f_b| with the
+  // plane's unit normal n computed once per keypoint of a (the all-pairs loop is local mapping's hot spot).
+  const double max_sin = std::sin(std::min(params.max_angle_deg, 90.0) * std::numbers::pi / 180.0);
+  std::vector<double> limit_b(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) limit_b[k] = max_sin * b.bearings[k].norm();
   std::vector<BearingMatch> claims;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (skip_a && (*skip_a)[i]) continue;
+    Eigen::Vector3d normal = T_b_a.translation().cross(T_b_a.rotation() * a.bearings[i]);
+    const double n = normal.norm();
+    // A ray through the other centre has every bearing on its plane.
+    normal = n < 1e-12 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(normal / n);
     Competition competition;
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (skip_b && (*skip_b)[k]) continue;
       if (std::abs(a.keypoints[i].octave - b.keypoints[k].octave) > params.level_window) continue;
-      if (epipolarAngle(a.bearings[i], b.bearings[k], T_b_a) > max_angle) continue;
+      if (std::abs(normal.dot(b.bearings[k])) > limit_b[k]) continue;
       competition.offer(static_cast<int>(k), descriptorDistance(a.descriptor(i), b.descriptor(k)));
     }
     if (competition.accepted(params.max_distance, params.ratio)) {

@@ -1,0 +1,21 @@
+# Multi-camera visual-inertial SLAM (paper Sec. III-B) on both fisheyes and the IMU, no floor plan:
+# the SLAM task. Anchored to the plan at init_pose.tum when the dataset has one.
+description: visual-inertial SLAM on both cameras and the IMU (no floor plan)
+pipeline:
+  threads: 0
+modules:
+  - name: source
+    type: asl_source
+  - name: slam
+    type: visual_inertial_slam
+    params:
+      track_every: 1
+      slam:
+        cameras: []            # empty = every rig camera; [0] = cam0 only (the one-camera ablation)
+        extractor: {features_per_camera: 1000}
+        initializer: {camera: 0}
+  - name: trajectory
+    type: trajectory_sink
+    params:
+      file: trajectory.tum
+      camera: 0

@@ -1,0 +1,53 @@
+#include "frontend/slam/imu_buffer.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace mvp {
+
+void ImuBuffer::push(const ImuSample& sample) {
+  if (!samples_.empty() && !(sample.t > samples_.back().t)) return;
+  samples_.push_back(sample);
+}
+
+bool ImuBuffer::covers(double t0, double t1) const {
+  return !samples_.empty() && samples_.front().t <= t0 && samples_.back().t >= t1;
+}
+
+std::vector<ImuSample> ImuBuffer::slice(double t0, double t1) const {
+  const auto by_time = [](const ImuSample& s, double t) { return s.t < t; };
+  auto first = std::lower_bound(samples_.begin(), samples_.end(), t0, by_time);
+  if (first != samples_.begin() && (first == samples_.end() || first->t > t0)) --first;
+  auto last = std::lower_bound(first, samples_.end(), t1, by_time);
+  if (last != samples_.end()) ++last;
+  return std::vector<ImuSample>(first, last);
+}
+
+std::shared_ptr<ImuPreintegrator> ImuBuffer::preintegrate(double t0, double t1, const ImuBias& bias,
+                                                          const PreintegrationParams& params) const {
+  auto preintegrator = std::make_shared<ImuPreintegrator>(params, bias);
+  preintegrator->integrateSamples(slice(t0, t1), t0, t1);
+  return preintegrator;
+}
+
+bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector3d* gyro) const {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const ImuSample& s : samples_) {
+    if (s.t < t0 || s.t > t1) continue;
+    a += s.accel;
+    w += s.gyro;
+    ++n;
+  }
+  if (n == 0) return false;
+  *accel = a / n;
+  *gyro = w / n;
+  return true;
+}
+
+void ImuBuffer::dropBefore(double t) {
+  while (samples_.size() > 2 && samples_[1].t <= t) samples_.pop_front();
+}
+
+}  // namespace mvp

@@ -1,0 +1,491 @@
+#include "frontend/slam/visual_inertial_slam.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <set>
+#include <shared_mutex>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/error.hpp"
+#include "core/geometry/gravity.hpp"
+#include "frontend/matching/projection_matcher.hpp"
+
+namespace mvp {
+namespace {
+
+cv::Mat grayscale(const cv::Mat& image) {
+  if (image.channels() == 1) return image;
+  cv::Mat gray;
+  cv::cvtColor(image, gray, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  return gray;
+}
+
+}  // namespace
+
+VisualInertialSlam::VisualInertialSlam(const Rig& rig, const VisualInertialSlamParams& params)
+    : rig_(rig),
+      params_(params),
+      extractor_(params.extractor),
+      preintegration_(PreintegrationParams::fromNoise(rig.imu, params.inertial.gravity_magnitude)) {
+  if (params_.cameras.empty()) {
+    for (std::size_t c = 0; c < rig.cameras.size(); ++c) params_.cameras.push_back(static_cast<int>(c));
+  }
+  for (const int c : params_.cameras) {
+    if (static_cast<std::size_t>(c) >= rig.cameras.size()) {
+      throw Error("visual-inertial slam", "", "the rig has no camera " + std::to_string(c));
+    }
+  }
+  if (std::find(params_.cameras.begin(), params_.cameras.end(), params_.initializer.camera) == params_.cameras.end()) {
+    throw Error("visual-inertial slam", "", "the initializing camera " + std::to_string(params_.initializer.camera) +
+                                                " is not among the cameras used");
+  }
+  atlas_.createMap();
+}
+
+// Cameras are extracted concurrently: they are independent, and the result does not depend on the order.
+RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& images) const {
+  RigFrame frame;
+  frame.t = t;
+  frame.cameras.resize(rig_.cameras.size());
+  for (std::size_t c = 0; c < rig_.cameras.size(); ++c) frame.cameras[c].camera = static_cast<int>(c);
+  std::vector<std::thread> workers;
+  for (const int c : params_.cameras) {
+    const std::size_t i = static_cast<std::size_t>(c);
+    if (i >= images.size() || images[i].empty()) continue;
+    const auto work = [&, i] { frame.cameras[i] = extractor_.extract(grayscale(images[i]), rig_.cameras[i], static_cast<int>(i)); };
+    if (workers.size() + 1 < params_.cameras.size()) {
+      workers.emplace_back(work);
+    } else {
+      work();
+    }
+  }
+  for (std::thread& w : workers) w.join();
+  return frame;
+}
+
+void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& images) {
+  const std::size_t index = frames_.size();
+  frames_.push_back({t, std::nullopt, SE3(), false});
+  ++counters_.frames;
+  const auto started = std::chrono::steady_clock::now();
+  RigFrame frame = extract(t, images);
+  const auto extracted = std::chrono::steady_clock::now();
+  counters_.extraction_s += std::chrono::duration<double>(extracted - started).count();
+  if (!map_ready_) {
+    initializeMap(index, std::move(frame));
+  } else {
+    track(index, frame);
+  }
+  counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - extracted).count();
+  // Keep the IMU the next preintegrations need: from the oldest frame still waiting for the first map,
+  // else from the last keyframe.
+  double keep_from = t;
+  if (!premap_.empty()) keep_from = premap_.front().frame.t;
+  if (last_keyframe_) keep_from = std::min(keep_from, atlas_.activeMap().keyFrame(*last_keyframe_).t);
+  imu_.dropBefore(keep_from - 0.1);
+}
+
+void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
+  const auto keep = [&](RigFrame f, std::size_t i) {
+    if (premap_.size() >= static_cast<std::size_t>(params_.max_premap_frames)) premap_.erase(premap_.begin());
+    premap_.push_back({i, std::move(f)});
+  };
+  if (!init_reference_ || frame.t - init_reference_->frame.t > params_.init_window_s) {
+    init_reference_ = PendingFrame{index, frame};
+    keep(std::move(frame), index);
+    return;
+  }
+  const RigFrame& a = init_reference_->frame;
+  const ImuBias no_bias;
+  const Eigen::Matrix3d dR = imu_.preintegrate(a.t, frame.t, no_bias, preintegration_)->result().dR;
+  Eigen::Vector3d accel, gyro;
+  const Eigen::Matrix3d R_world_imu =
+      imu_.mean(a.t - 0.05, a.t + 0.05, &accel, &gyro) ? gravityAlignedRotation(accel) : Eigen::Matrix3d::Identity();
+  Map& map = atlas_.activeMap();
+  MonocularMapInitResult result;
+  {
+    const std::unique_lock lock(map.mutex());
+    result = initializeMonocularMap(map, a, frame, rig_, dR, SE3(R_world_imu, Eigen::Vector3d::Zero()), params_.initializer);
+    if (result.success) map.keyFrame(result.second).preintegration = imu_.preintegrate(a.t, frame.t, no_bias, preintegration_);
+  }
+  if (!result.success) {
+    keep(std::move(frame), index);
+    return;
+  }
+  spdlog::debug("map initialized at t={:.2f} s: {} points from {} matches", frame.t, result.points, result.matches);
+  map_ready_ = true;
+  frames_[init_reference_->index] = {a.t, result.first, SE3(), true};
+  frames_[index] = {frame.t, result.second, SE3(), true};
+  last_keyframe_ = result.second;
+  last_keyframe_tracked_ = result.points;
+  counters_.keyframes += 2;
+  const KeyFrame& first = map.keyFrame(result.first);
+  const KeyFrame& second = map.keyFrame(result.second);
+  before_last_tracked_ = std::make_pair(first.t, first.T_world_imu);
+  last_tracked_ = std::make_pair(second.t, second.T_world_imu);
+  std::erase_if(premap_, [&](const PendingFrame& p) { return p.index == init_reference_->index; });
+  init_reference_.reset();
+  trackPremapFrames(map);
+}
+
+// Frames seen before the map existed (standing still, or too little parallax) are tracked against it
+// now; those that cannot be keep the first keyframe's position with the gyro's rotation.
+void VisualInertialSlam::trackPremapFrames(Map& map) {
+  const KeyFrameId first_id = map.keyFrames().begin()->first;
+  const KeyFrame& first = map.keyFrame(first_id);
+  std::vector<MapPointId> points;
+  for (const auto& [id, point] : map.mapPoints()) points.push_back(id);
+  const ImuBias no_bias;
+  for (const PendingFrame& pending : premap_) {
+    const double t0 = std::min(pending.frame.t, first.t), t1 = std::max(pending.frame.t, first.t);
+    Eigen::Matrix3d dR = Eigen::Matrix3d::Identity();  // first -> frame
+    if (t1 > t0 && imu_.covers(t0, t1)) {
+      const Eigen::Matrix3d d = imu_.preintegrate(t0, t1, no_bias, preintegration_)->result().dR;
+      dR = pending.frame.t > first.t ? d : Eigen::Matrix3d(d.transpose());
+    }
+    const SE3 predicted = first.T_world_imu * SE3(dR, Eigen::Vector3d::Zero());
+    LocalMapTrackingResult tracked;
+    {
+      const std::shared_lock lock(map.mutex());
+      tracked = trackLocalMap(map, points, pending.frame.cameras, rig_, predicted, params_.tracking);
+    }
+    const SE3 pose = tracked.tracked ? tracked.T_world_imu : predicted;
+    frames_[pending.index] = {pending.frame.t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked};
+    if (tracked.tracked) ++counters_.premap_tracked;
+  }
+  premap_.clear();
+}
+
+SE3 VisualInertialSlam::predictPose(double t) const {
+  const Map& map = atlas_.activeMap();
+  if (inertial_initialized_) {
+    const KeyFrame& kf = map.keyFrame(*last_keyframe_);
+    if (t > kf.t && imu_.covers(kf.t, t)) {
+      NavState state;
+      state.t = kf.t;
+      state.R_world_imu = kf.T_world_imu.rotation();
+      state.p_world = kf.T_world_imu.translation();
+      state.v_world = kf.velocity;
+      return imu_.preintegrate(kf.t, t, kf.bias, preintegration_)->predict(state, kf.bias).pose();
+    }
+    return kf.T_world_imu;
+  }
+  const auto& [t1, T1] = *last_tracked_;
+  Eigen::Matrix3d dR = Eigen::Matrix3d::Identity();
+  if (t > t1 && imu_.covers(t1, t)) dR = imu_.preintegrate(t1, t, ImuBias(), preintegration_)->result().dR;
+  Eigen::Vector3d p = T1.translation();
+  if (before_last_tracked_ && t1 > before_last_tracked_->first) {
+    const auto& [t0, T0] = *before_last_tracked_;
+    p += (T1.translation() - T0.translation()) * ((t - t1) / (t1 - t0));
+  }
+  return SE3(T1.rotation() * dR, p);
+}
+
+std::vector<MapPointId> VisualInertialSlam::localPoints(const Map& map) const {
+  std::set<KeyFrameId> keyframes{*last_keyframe_};
+  for (const auto& [id, shared] : map.covisibleKeyFrames(*last_keyframe_)) {
+    if (keyframes.size() > static_cast<std::size_t>(params_.local_keyframes)) break;
+    keyframes.insert(id);
+  }
+  // The last few keyframes in time too: after a turn the covisible ones may all lie behind.
+  std::optional<KeyFrameId> k = map.keyFrame(*last_keyframe_).previous;
+  for (int n = 0; n < 5 && k && map.hasKeyFrame(*k); ++n, k = map.keyFrame(*k).previous) keyframes.insert(*k);
+  std::set<MapPointId> points;
+  for (const KeyFrameId id : keyframes) {
+    for (const auto& camera : map.keyFrame(id).points) {
+      for (const auto& point : camera) {
+        if (point) points.insert(*point);
+      }
+    }
+  }
+  return {points.begin(), points.end()};
+}
+
+void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
+  Map& map = atlas_.activeMap();
+  const SE3 predicted = predictPose(frame.t);
+  std::vector<MapPointId> local;
+  LocalMapTrackingResult tracked;
+  {
+    const std::shared_lock lock(map.mutex());
+    local = localPoints(map);
+    tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, params_.tracking);
+  }
+  const KeyFrame& reference = map.keyFrame(*last_keyframe_);
+  spdlog::trace("frame t={:.3f}: {} local points, {} matches, {} inliers, p=({:.2f} {:.2f} {:.2f}) predicted ({:.2f} {:.2f} {:.2f})",
+                frame.t, local.size(), tracked.matches, tracked.inliers, tracked.T_world_imu.translation().x(),
+                tracked.T_world_imu.translation().y(), tracked.T_world_imu.translation().z(), predicted.translation().x(),
+                predicted.translation().y(), predicted.translation().z());
+  if (!tracked.tracked) {
+    ++counters_.lost;
+    const double lost_for = frame.t - (last_tracked_ ? last_tracked_->first : reference.t);
+    if (inertial_initialized_) {
+      frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * predicted, false};
+      ++counters_.imu_propagated;
+    }
+    if (lost_for > params_.max_lost_s) resetMap();
+    return;
+  }
+  ++counters_.tracked;
+  frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * tracked.T_world_imu, true};
+  {
+    // Tracking statistics for point culling: visible = projects into a camera's image at the pose.
+    const std::unique_lock lock(map.mutex());
+    const SE3 T_imu_world = tracked.T_world_imu.inverse();
+    for (const MapPointId id : local) {
+      if (!map.hasMapPoint(id)) continue;
+      MapPoint& point = map.mapPoint(id);
+      for (const int c : params_.cameras) {
+        const RigCamera& camera = rig_.cameras[static_cast<std::size_t>(c)];
+        Eigen::Vector2d uv;
+        if (projectIntoCamera(camera, camera.T_imu_cam.inverse() * T_imu_world, point.position, &uv)) {
+          ++point.visible;
+          break;
+        }
+      }
+    }
+    for (const auto& camera : tracked.points) {
+      for (const auto& point : camera) {
+        if (point && map.hasMapPoint(*point)) ++map.mapPoint(*point).found;
+      }
+    }
+  }
+  before_last_tracked_ = last_tracked_;
+  last_tracked_ = std::make_pair(frame.t, tracked.T_world_imu);
+  if (!needKeyFrame(frame.t, tracked.inliers)) return;
+  KeyFrameId keyframe;
+  {
+    const std::unique_lock lock(map.mutex());
+    keyframe = insertKeyFrame(map, frame, tracked);
+  }
+  frames_[index] = {frame.t, keyframe, SE3(), true};
+  const SE3 before_mapping = map.keyFrame(keyframe).T_world_imu;
+  localMapping(map, keyframe);
+  // The motion model follows the map: local BA (or the IMU initialization) moved the new keyframe, which
+  // is the last tracked frame.
+  const SE3 correction = map.keyFrame(keyframe).T_world_imu * before_mapping.inverse();
+  last_tracked_->second = map.keyFrame(keyframe).T_world_imu;
+  if (before_last_tracked_) before_last_tracked_->second = correction * before_last_tracked_->second;
+}
+
+bool VisualInertialSlam::needKeyFrame(double t, std::size_t inliers) const {
+  const double since = t - atlas_.activeMap().keyFrame(*last_keyframe_).t;
+  if (since < params_.keyframe_min_interval_s) return false;
+  return since >= params_.keyframe_max_interval_s ||
+         static_cast<double>(inliers) < params_.keyframe_tracked_ratio * static_cast<double>(last_keyframe_tracked_);
+}
+
+KeyFrameId VisualInertialSlam::insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
+  const KeyFrame& last = map.keyFrame(*last_keyframe_);
+  KeyFrame kf;
+  kf.t = frame.t;
+  kf.T_world_imu = tracked.T_world_imu;
+  kf.bias = last.bias;
+  kf.cameras = frame.cameras;
+  kf.previous = last.id;
+  kf.preintegration = imu_.preintegrate(last.t, frame.t, last.bias, preintegration_);
+  NavState state;
+  state.R_world_imu = last.T_world_imu.rotation();
+  state.p_world = last.T_world_imu.translation();
+  state.v_world = last.velocity;
+  kf.velocity = inertial_initialized_ ? kf.preintegration->predict(state, last.bias).v_world
+                                      : Eigen::Vector3d((tracked.T_world_imu.translation() - last.T_world_imu.translation()) /
+                                                        (frame.t - last.t));
+  const KeyFrameId id = map.addKeyFrame(std::move(kf));
+  for (std::size_t c = 0; c < tracked.points.size(); ++c) {
+    for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
+      const auto& point = tracked.points[c][k];
+      if (!point || !map.hasMapPoint(*point)) continue;
+      const auto& observations = map.mapPoint(*point).observations;
+      const bool seen_here = std::any_of(observations.begin(), observations.end(), [&](const Observation& o) {
+        return o.keyframe == id && o.camera == static_cast<int>(c);
+      });
+      if (!seen_here) map.addObservation(*point, {id, static_cast<int>(c), static_cast<int>(k)});
+    }
+  }
+  last_keyframe_ = id;
+  last_keyframe_tracked_ = tracked.inliers;
+  ++counters_.keyframes;
+  return id;
+}
+
+void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
+  const std::unique_lock lock(map.mutex());
+  const auto started = std::chrono::steady_clock::now();
+  struct AddTime {
+    std::chrono::steady_clock::time_point started;
+    double* total;
+    ~AddTime() { *total += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); }
+  } add_time{started, &counters_.mapping_s};
+  const MapPointId before = map.mapPoints().empty() ? 0 : map.mapPoints().rbegin()->first + 1;
+  std::set<KeyFrameId> neighbours;
+  for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+    if (neighbours.size() >= static_cast<std::size_t>(params_.triangulation_neighbours)) break;
+    neighbours.insert(id);
+  }
+  if (const auto previous = map.keyFrame(keyframe).previous) neighbours.insert(*previous);
+  for (const KeyFrameId n : neighbours) {
+    counters_.points_created += triangulateBetweenKeyFrames(map, keyframe, n, rig_, params_.triangulation).created;
+  }
+  for (auto it = map.mapPoints().lower_bound(before); it != map.mapPoints().end(); ++it) recent_points_.push_back(it->first);
+  cullPoints(map, keyframe);
+
+  try {
+    if (inertial_initialized_) {
+      localInertialBundleAdjustment(map, keyFrameChain(map, static_cast<std::size_t>(params_.local_ba_window)), rig_,
+                                    params_.local_ba);
+    } else {
+      std::vector<KeyFrameId> window{keyframe};
+      for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+        if (window.size() >= static_cast<std::size_t>(params_.local_ba_window)) break;
+        window.push_back(id);
+      }
+      localBundleAdjustment(map, window, rig_, params_.local_ba);
+    }
+  } catch (const Error& e) {
+    spdlog::debug("local BA skipped: {}", e.what());
+  }
+
+  if (!inertial_initialized_) {
+    tryInertialInitialization(map);
+  } else if (refinements_done_ < params_.inertial_refine_after_s.size() &&
+             map.keyFrame(keyframe).t - inertial_init_time_ >= params_.inertial_refine_after_s[refinements_done_]) {
+    fullInertialBundleAdjustment(map);
+    ++refinements_done_;
+  }
+}
+
+// ORB-SLAM3's MapPointCulling on the points of the last keyframes: found by tracking in too few of the
+// frames that should have seen it, or seen by too few keyframes two keyframes after its creation.
+void VisualInertialSlam::cullPoints(Map& map, KeyFrameId keyframe) {
+  std::vector<MapPointId> still_recent;
+  for (const MapPointId id : recent_points_) {
+    if (!map.hasMapPoint(id)) continue;
+    const MapPoint& point = map.mapPoint(id);
+    const KeyFrameId age = keyframe - point.reference.keyframe;
+    if (static_cast<double>(point.found) < params_.point_min_found_ratio * static_cast<double>(point.visible) ||
+        (age >= 2 && point.observations.size() <= 2)) {
+      map.eraseMapPoint(id);
+      ++counters_.points_culled;
+    } else if (age < 3) {
+      still_recent.push_back(id);
+    }
+  }
+  recent_points_ = std::move(still_recent);
+}
+
+std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, std::size_t max_length) const {
+  std::vector<KeyFrameId> chain;
+  for (std::optional<KeyFrameId> k = last_keyframe_; k && map.hasKeyFrame(*k) && chain.size() < max_length;
+       k = map.keyFrame(*k).previous) {
+    chain.push_back(*k);
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+void VisualInertialSlam::tryInertialInitialization(Map& map) {
+  const std::vector<KeyFrameId> chain = keyFrameChain(map, map.keyFrames().size());
+  if (chain.size() < static_cast<std::size_t>(params_.inertial_init_min_keyframes)) return;
+  if (map.keyFrame(chain.back()).t - map.keyFrame(chain.front()).t < params_.inertial_init_after_s) return;
+  InertialInitInput input;
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const KeyFrame& kf = map.keyFrame(chain[k]);
+    input.visual_poses.push_back(kf.T_world_imu);
+    if (k > 0) input.preintegrations.push_back(kf.preintegration);
+  }
+  ++counters_.inertial_init_attempts;
+  const InertialInitResult result = initializeInertial(input, params_.inertial);
+  if (!result.success) {
+    counters_.inertial_failure = result.failure;
+    return;
+  }
+  // Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
+  // is metric already), then rotate by R_world_visual.
+  const Eigen::Vector3d lever = rig_.cameras[static_cast<std::size_t>(params_.initializer.camera)].T_imu_cam.translation();
+  const auto transform = [&](const SE3& T) {
+    const Eigen::Matrix3d R = result.R_world_visual * T.rotation();
+    const Eigen::Vector3d centre = result.R_world_visual * (result.scale * (T.translation() + T.rotation() * lever));
+    return SE3(R, centre - R * lever);
+  };
+  std::vector<std::optional<SE3>> frame_poses;
+  for (std::size_t i = 0; i < frames_.size(); ++i) frame_poses.push_back(framePose(i));
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    KeyFrame& kf = map.keyFrame(chain[k]);
+    kf.T_world_imu = transform(kf.T_world_imu);
+    kf.velocity = result.R_world_visual * result.velocities_visual[k];
+    kf.bias = result.bias;
+    if (kf.preintegration) kf.preintegration->reintegrate(result.bias);
+  }
+  for (const auto& [id, point] : map.mapPoints()) map.mapPoint(id).position = result.R_world_visual * (result.scale * point.position);
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    if (!frame_poses[i] || !frames_[i].reference) continue;
+    frames_[i].T_reference_imu = map.keyFrame(*frames_[i].reference).T_world_imu.inverse() * transform(*frame_poses[i]);
+  }
+  inertial_initialized_ = true;
+  inertial_init_time_ = map.keyFrame(chain.back()).t;
+  counters_.inertial_scale = result.scale;
+  spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f}, |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
+                inertial_init_time_, result.scale, result.bias.gyro.norm(), result.bias.accel.norm());
+  fullInertialBundleAdjustment(map);
+}
+
+void VisualInertialSlam::fullInertialBundleAdjustment(Map& map) {
+  LocalBundleAdjustmentParams params = params_.local_ba;
+  params.max_iterations = params_.full_ba_iterations;
+  const LocalBundleAdjustmentSummary s =
+      localInertialBundleAdjustment(map, keyFrameChain(map, map.keyFrames().size()), rig_, params);
+  spdlog::debug("full inertial BA: {} keyframes, {} points, {} observations ({} removed), cost {:.1f} -> {:.1f}",
+                s.keyframes_optimized, s.points, s.observations, s.observations_removed, s.initial_cost, s.final_cost);
+}
+
+void VisualInertialSlam::resetMap() {
+  spdlog::debug("tracking lost for more than {} s: starting a new map", params_.max_lost_s);
+  atlas_.createMap();
+  map_ready_ = false;
+  last_keyframe_.reset();
+  last_tracked_.reset();
+  before_last_tracked_.reset();
+  init_reference_.reset();
+  premap_.clear();
+  recent_points_.clear();
+  inertial_initialized_ = false;
+  refinements_done_ = 0;
+  ++counters_.map_resets;
+}
+
+std::optional<SE3> VisualInertialSlam::framePose(std::size_t index) const {
+  const FramePose& f = frames_.at(index);
+  if (!f.reference) return std::nullopt;
+  const Map& map = atlas_.activeMap();
+  if (!map.hasKeyFrame(*f.reference)) return std::nullopt;
+  return map.keyFrame(*f.reference).T_world_imu * f.T_reference_imu;
+}
+
+nlohmann::json VisualInertialSlam::statistics() const {
+  const Map& map = atlas_.activeMap();
+  return {{"frames", counters_.frames},
+          {"frames_tracked", counters_.tracked},
+          {"frames_lost", counters_.lost},
+          {"frames_imu_propagated", counters_.imu_propagated},
+          {"frames_tracked_before_the_map", counters_.premap_tracked},
+          {"map_resets", counters_.map_resets},
+          {"keyframes_created", counters_.keyframes},
+          {"keyframes_in_map", map.keyFrames().size()},
+          {"points_in_map", map.mapPoints().size()},
+          {"points_created", counters_.points_created},
+          {"points_culled", counters_.points_culled},
+          {"inertial_initialized", inertial_initialized_},
+          {"inertial_init_attempts", counters_.inertial_init_attempts},
+          {"inertial_scale", counters_.inertial_scale},
+          {"inertial_last_failure", counters_.inertial_failure},
+          {"time_extraction_s", counters_.extraction_s},
+          {"time_tracking_s", counters_.tracking_s - counters_.mapping_s},
+          {"time_local_mapping_s", counters_.mapping_s}};
+}
+
+}  // namespace mvp

@@ -1,0 +1,151 @@
+#pragma once
+// The multi-camera visual-inertial SLAM of the paper's Sec. III-B, as one object the pipeline module
+// feeds frame by frame: every rig camera is tracked monocularly against one shared map, and the IMU
+// constrains one trajectory.
+//
+// Per frame: ORB features of every used camera; before a map exists, the monocular two-view initializer
+// on `initializer.camera` against a reference frame (replaced when it grows older than
+// `init_window_s`); then tracking against the local map (points of the keyframes covisible with the
+// last keyframe) from a predicted pose: gyro rotation and constant velocity until the IMU is
+// initialized, IMU preintegration from the last keyframe after. A keyframe is made when the tracked
+// points fall below `keyframe_tracked_ratio` of the last keyframe's or `keyframe_max_interval_s` has
+// passed; local mapping then triangulates new points per camera with its covisible neighbours, culls
+// points that tracking rarely finds, and runs local BA (visual before the IMU is initialized, inertial
+// after). The IMU is initialized once the map spans `inertial_init_after_s` (scale, gravity, biases,
+// then a full inertial BA), and refined by full inertial BAs at the `inertial_refine_after_s` marks.
+//
+// Every frame gets a pose: tracked frames relative to their reference keyframe (so later optimization
+// of the keyframes carries over, as ORB-SLAM3 records its trajectory), frames before the map tracked
+// against the first map once it exists, frames that cannot be tracked propagated by the IMU from the
+// last keyframe once it is initialized.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "core/config/config.hpp"
+#include "core/rig.hpp"
+#include "frontend/features/orb_extractor.hpp"
+#include "frontend/inertial/inertial_initializer.hpp"
+#include "frontend/initialization/monocular_map_initializer.hpp"
+#include "frontend/map/atlas.hpp"
+#include "frontend/mapping/local_bundle_adjustment.hpp"
+#include "frontend/mapping/temporal_triangulation.hpp"
+#include "frontend/slam/imu_buffer.hpp"
+#include "frontend/tracking/local_map_tracking.hpp"
+
+namespace mvp {
+
+struct VisualInertialSlamParams {
+  OrbExtractorParams extractor;
+  MonocularMapInitializerParams initializer;
+  LocalMapTrackingParams tracking;
+  TemporalTriangulationParams triangulation;
+  LocalBundleAdjustmentParams local_ba;
+  InertialInitParams inertial;
+  std::vector<int> cameras;               // rig cameras used; empty = all
+  double init_window_s = 1.0;             // oldest reference frame of the two-view initialization
+  double keyframe_max_interval_s = 0.5;   // ORB-SLAM3 (inertial): at least two keyframes per second
+  // Ours: stands in for ORB-SLAM3's "local mapping is idle" condition, which the sequential mode
+  // would always meet (a keyframe per frame).
+  double keyframe_min_interval_s = 0.1;
+  double keyframe_tracked_ratio = 0.9;    // ORB-SLAM3 thRefRatio (monocular)
+  int local_keyframes = 20;               // covisible keyframes whose points tracking searches
+  int triangulation_neighbours = 10;      // ORB-SLAM3 monocular: 30 with a larger map; ours is smaller
+  int local_ba_window = 10;               // ORB-SLAM3: 10 keyframes in the inertial local BA
+  double inertial_init_after_s = 2.0;     // ORB-SLAM3 monocular-inertial
+  int inertial_init_min_keyframes = 10;   // ORB-SLAM3
+  std::vector<double> inertial_refine_after_s{5.0, 15.0};  // ORB-SLAM3's VIBA 1 and 2
+  int full_ba_iterations = 20;
+  double point_min_found_ratio = 0.25;    // ORB-SLAM3 MapPointCulling
+  int max_premap_frames = 300;            // frames kept to be tracked once the first map exists
+  // Lost longer than this (no frame tracked), the map is given up and a new one started: before the IMU
+  // is initialized there is nothing to propagate with, after it the IMU prediction has drifted too far
+  // to find the map again.
+  double max_lost_s = 3.0;
+
+  static VisualInertialSlamParams fromConfig(const ConfigNode& node);
+};
+
+// The pose of one frame: relative to a keyframe when it has one, so it follows that keyframe's later
+// optimization.
+struct FramePose {
+  double t = 0.0;  // IMU clock
+  std::optional<KeyFrameId> reference;
+  SE3 T_reference_imu;
+  bool tracked = false;
+};
+
+class VisualInertialSlam {
+ public:
+  VisualInertialSlam(const Rig& rig, const VisualInertialSlamParams& params);
+
+  void addImu(const ImuSample& sample) { imu_.push(sample); }
+  double imuLatest() const { return imu_.latest(); }
+  // One rig frame at IMU-clock time t; images[c] for rig camera c (empty = camera missing this frame).
+  // Call when the IMU covers t.
+  void processFrame(double t, const std::vector<cv::Mat>& images);
+
+  // Body pose of frame `index` (in processFrame order) in the SLAM world frame (gravity-aligned once
+  // the IMU is initialized), if it has one.
+  std::optional<SE3> framePose(std::size_t index) const;
+  std::size_t frameCount() const { return frames_.size(); }
+  bool inertialInitialized() const { return inertial_initialized_; }
+  double inertialInitTime() const { return inertial_init_time_; }
+  const Map& map() const { return atlas_.activeMap(); }
+  nlohmann::json statistics() const;
+
+ private:
+  struct PendingFrame {
+    std::size_t index;
+    RigFrame frame;
+  };
+
+  RigFrame extract(double t, const std::vector<cv::Mat>& images) const;
+  void initializeMap(std::size_t index, RigFrame frame);
+  void trackPremapFrames(Map& map);
+  SE3 predictPose(double t) const;
+  void track(std::size_t index, const RigFrame& frame);
+  std::vector<MapPointId> localPoints(const Map& map) const;
+  bool needKeyFrame(double t, std::size_t inliers) const;
+  KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
+  void localMapping(Map& map, KeyFrameId keyframe);
+  void cullPoints(Map& map, KeyFrameId keyframe);
+  std::vector<KeyFrameId> keyFrameChain(const Map& map, std::size_t max_length) const;
+  void tryInertialInitialization(Map& map);
+  void fullInertialBundleAdjustment(Map& map);
+  void resetMap();
+
+  const Rig& rig_;
+  VisualInertialSlamParams params_;
+  OrbExtractor extractor_;
+  PreintegrationParams preintegration_;
+  ImuBuffer imu_;
+  Atlas atlas_;
+
+  std::vector<FramePose> frames_;
+  std::optional<PendingFrame> init_reference_;
+  std::vector<PendingFrame> premap_;
+  bool map_ready_ = false;
+  std::optional<KeyFrameId> last_keyframe_;
+  std::vector<MapPointId> recent_points_;  // created in the last keyframes, on trial (culling)
+  std::size_t last_keyframe_tracked_ = 0;
+  // The last two tracked frames, for the motion model before the IMU is initialized.
+  std::optional<std::pair<double, SE3>> last_tracked_, before_last_tracked_;
+  bool inertial_initialized_ = false;
+  double inertial_init_time_ = 0.0;
+  std::size_t refinements_done_ = 0;
+
+  struct Counters {
+    std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
+    std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
+    double inertial_scale = 0.0;
+    double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;  // tracking_s includes mapping_s
+    std::string inertial_failure;
+  } counters_;
+};
+
+}  // namespace mvp

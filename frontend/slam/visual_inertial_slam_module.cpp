@@ -1,0 +1,222 @@
+// Pipeline module `visual_inertial_slam`: feeds VisualInertialSlam with rig frames assembled from the
+// image topic and with the IMU, and writes the trajectory of every frame and the map.
+//
+// Frames: images of the used cameras whose stamps lie within `frame_tolerance_s` form one rig frame; a
+// frame is processed once all its cameras arrived (or a later frame started) and the IMU covers it. With
+// `track_every` = n only every n-th frame is tracked (the budget option); the poses of the others are
+// interpolated between their tracked neighbours (slerp and linear position).
+//
+// Output: poses are emitted at the end of the run from the final keyframe estimates (ORB-SLAM3's way of
+// writing a trajectory: each frame relative to its reference keyframe), in the plan frame when the
+// dataset has init_pose.tum (a yaw + translation that puts cam0 on it at its time; the SLAM world is
+// gravity-aligned already), else in the SLAM world frame. map.ply holds the points, coloured by the
+// camera that created them.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <spdlog/spdlog.h>
+
+#include "core/error.hpp"
+#include "core/geometry/pose4dof.hpp"
+#include "core/pipeline/messages.hpp"
+#include "core/pipeline/module.hpp"
+#include "frontend/slam/visual_inertial_slam.hpp"
+
+namespace mvp {
+namespace {
+
+class VisualInertialSlamModule : public Module {
+ public:
+  void configure(const ConfigNode& params) override {
+    params_ = VisualInertialSlamParams::fromConfig(params.child("slam", true));
+    frame_tolerance_s_ = params.getInRange<double>("frame_tolerance_s", 0.005, 0.0, 1.0);
+    track_every_ = params.getInRange<int>("track_every", 1, 1, 100);
+    write_map_ = params.get<bool>("write_map", true);
+  }
+
+  std::vector<PortSpec> inputs() const override { return {port<ImuMessage>("imu"), port<ImageMessage>("image")}; }
+  std::vector<PortSpec> outputs() const override { return {port<PoseMessage>("pose")}; }
+
+  void start(const RunContext& context) override {
+    if (!context.rig || context.rig->cameras.empty()) throw Error(name(), "", "visual_inertial_slam: the rig has no camera");
+    rig_ = context.rig;
+    slam_ = std::make_unique<VisualInertialSlam>(*rig_, params_);
+    used_ = params_.cameras;
+    if (used_.empty()) {
+      for (std::size_t c = 0; c < rig_->cameras.size(); ++c) used_.push_back(static_cast<int>(c));
+    }
+    time_shift_s_ = rig_->cameras.front().time_shift_s;
+    init_pose_ = context.init_pose;
+    output_dir_ = context.output_dir;
+  }
+
+  void process(const std::string& topic, const MessagePtr& message, Emitter& /*out*/) override {
+    if (topic == "imu") {
+      slam_->addImu(static_cast<const ImuMessage&>(*message).sample);
+    } else {
+      addImage(static_cast<const ImageMessage&>(*message));
+    }
+    processReadyFrames(false);
+  }
+
+  void finish(Emitter& out) override {
+    processReadyFrames(true);
+    dropped_ += pending_.size();
+    emitTrajectory(out);
+    if (write_map_) writeMap();
+  }
+
+  nlohmann::json report() const override {
+    nlohmann::json r = slam_ ? slam_->statistics() : nlohmann::json::object();
+    r["poses"] = poses_;
+    r["frames_without_pose"] = without_pose_;
+    r["frames_dropped"] = dropped_;
+    r["track_every"] = track_every_;
+    r["output"] = "every frame, from the final keyframe estimates at the end of the run";
+    r["anchor"] = anchor_;
+    r["initializer"] = "two_view";
+    r["maps"] = slam_ ? 1 + r.value("map_resets", 0) : 0;
+    r["keyframes"] = r.value("keyframes_in_map", 0);
+    if (slam_ && slam_->inertialInitialized() && !times_.empty()) {
+      r["time_to_metric_scale_s"] = slam_->inertialInitTime() - (times_.front() + time_shift_s_);
+    }
+    return r;
+  }
+
+ private:
+  struct PendingFrame {
+    double t_cam;
+    std::vector<cv::Mat> images;
+    std::size_t arrived = 0;
+  };
+
+  void addImage(const ImageMessage& image) {
+    if (std::find(used_.begin(), used_.end(), image.camera) == used_.end()) return;
+    if (image.image.empty()) throw Error(name(), "", "visual_inertial_slam needs decoded images (decode_images: true)");
+    for (auto& [key, frame] : pending_) {
+      if (std::abs(frame.t_cam - image.t) <= frame_tolerance_s_) {
+        frame.images[static_cast<std::size_t>(image.camera)] = image.image;
+        ++frame.arrived;
+        return;
+      }
+    }
+    if (!times_.empty() && image.t <= times_.back()) {
+      ++dropped_;  // older than a frame already processed
+      return;
+    }
+    PendingFrame frame{image.t, std::vector<cv::Mat>(rig_->cameras.size()), 1};
+    frame.images[static_cast<std::size_t>(image.camera)] = image.image;
+    pending_.emplace(image.t, std::move(frame));
+  }
+
+  void processReadyFrames(bool at_end) {
+    while (!pending_.empty()) {
+      auto it = pending_.begin();
+      const bool complete = it->second.arrived >= used_.size() || pending_.size() > 1 || at_end;
+      const double t_imu = it->second.t_cam + time_shift_s_;
+      if (!complete || slam_->imuLatest() < t_imu) return;
+      const std::size_t index = times_.size();
+      times_.push_back(it->second.t_cam);
+      if (index % static_cast<std::size_t>(track_every_) == 0) {
+        slam_->processFrame(t_imu, it->second.images);
+        tracked_index_.push_back(index);
+      }
+      pending_.erase(it);
+    }
+  }
+
+  // The 4-DoF correction that puts cam0 at the anchoring time on init_pose.tum.
+  std::optional<Pose4Dof> anchorCorrection(const std::vector<std::optional<SE3>>& poses) {
+    if (!init_pose_) return std::nullopt;
+    std::optional<std::size_t> nearest;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (!poses[i]) continue;
+      if (!nearest || std::abs(times_[i] - init_pose_->t) < std::abs(times_[*nearest] - init_pose_->t)) nearest = i;
+    }
+    if (!nearest || std::abs(times_[*nearest] - init_pose_->t) > 0.5) return std::nullopt;
+    const SE3 T_world_cam0 = *poses[*nearest] * rig_->cameras.front().T_imu_cam;
+    const Pose4Dof estimate = Pose4Dof::fromSE3(T_world_cam0);
+    const Pose4Dof target = Pose4Dof::fromSE3(init_pose_->pose);
+    return target.compose(estimate.inverse());
+  }
+
+  void emitTrajectory(Emitter& out) {
+    // Tracked frames from the SLAM; the frames in between (track_every > 1) interpolated.
+    std::vector<std::optional<SE3>> poses(times_.size());
+    for (std::size_t k = 0; k < tracked_index_.size(); ++k) poses[tracked_index_[k]] = slam_->framePose(k);
+    fillBetweenTracked(&poses);
+    const std::optional<Pose4Dof> anchor = anchorCorrection(poses);
+    anchor_ = anchor ? "init_pose" : (init_pose_ ? "init_pose not reached: SLAM world frame" : "SLAM world frame");
+    correction_ = anchor.value_or(Pose4Dof());
+    const SE3 T_imu_body = rig_->T_body_imu.inverse();
+    for (std::size_t i = 0; i < times_.size(); ++i) {
+      if (!poses[i]) {
+        ++without_pose_;
+        continue;
+      }
+      auto pose = std::make_shared<PoseMessage>();
+      pose->t = times_[i];
+      pose->T_world_body = applyCorrection(correction_, *poses[i]) * T_imu_body;
+      out.emit("pose", pose);
+      ++poses_;
+    }
+  }
+
+  // Linear interpolation of position and slerp of rotation between the tracked frames around each
+  // untracked one (track_every > 1 only).
+  void fillBetweenTracked(std::vector<std::optional<SE3>>* poses) const {
+    for (std::size_t k = 0; k + 1 < tracked_index_.size(); ++k) {
+      const std::size_t a = tracked_index_[k], b = tracked_index_[k + 1];
+      if (!(*poses)[a] || !(*poses)[b]) continue;
+      for (std::size_t i = a + 1; i < b; ++i) {
+        const double s = (times_[i] - times_[a]) / (times_[b] - times_[a]);
+        const Eigen::Quaterniond q = (*poses)[a]->quaternion().slerp(s, (*poses)[b]->quaternion());
+        const Eigen::Vector3d p = (1 - s) * (*poses)[a]->translation() + s * (*poses)[b]->translation();
+        (*poses)[i] = SE3(q.toRotationMatrix(), p);
+      }
+    }
+  }
+
+  void writeMap() const {
+    const std::filesystem::path path = std::filesystem::path(output_dir_) / "map.ply";
+    const Map& map = slam_->map();
+    std::ofstream file(path);
+    if (!file) throw Error(path.string(), "", "cannot write the map");
+    file << "ply\nformat ascii 1.0\nelement vertex " << map.mapPoints().size()
+         << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+            "property uchar blue\nproperty uchar camera\nend_header\n";
+    static const int kColours[4][3] = {{230, 60, 40}, {40, 110, 230}, {40, 180, 60}, {200, 160, 20}};
+    const SE3 correction = correction_.toSE3();
+    for (const auto& [id, point] : map.mapPoints()) {
+      const Eigen::Vector3d p = correction * point.position;
+      const int* colour = kColours[point.creatingCamera() % 4];
+      file << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << colour[0] << ' ' << colour[1] << ' ' << colour[2] << ' '
+           << point.creatingCamera() << '\n';
+    }
+  }
+
+  VisualInertialSlamParams params_;
+  double frame_tolerance_s_ = 0.005;
+  int track_every_ = 1;
+  bool write_map_ = true;
+
+  const Rig* rig_ = nullptr;
+  std::unique_ptr<VisualInertialSlam> slam_;
+  std::vector<int> used_;
+  double time_shift_s_ = 0.0;
+  std::optional<StampedPose> init_pose_;
+  std::string output_dir_;
+
+  std::map<double, PendingFrame> pending_;
+  std::vector<double> times_;               // camera clock, every frame in order
+  std::vector<std::size_t> tracked_index_;  // the frames given to the SLAM, in its order
+  Pose4Dof correction_;
+  std::string anchor_ = "none";
+  std::size_t poses_ = 0, without_pose_ = 0, dropped_ = 0;
+};
+
+}  // namespace
+
+MVP_REGISTER_MODULE(VisualInertialSlamModule, "visual_inertial_slam");
+
+}  // namespace mvp

@@ -1,0 +1,34 @@
+#include "frontend/slam/visual_inertial_slam.hpp"
+
+namespace mvp {
+
+VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& node) {
+  VisualInertialSlamParams p;
+  p.extractor = OrbExtractorParams::fromConfig(node.child("extractor", true));
+  p.initializer = MonocularMapInitializerParams::fromConfig(node.child("initializer", true));
+  p.tracking = LocalMapTrackingParams::fromConfig(node.child("tracking", true));
+  p.triangulation = TemporalTriangulationParams::fromConfig(node.child("triangulation", true));
+  p.local_ba = LocalBundleAdjustmentParams::fromConfig(node.child("local_ba", true));
+  p.inertial = InertialInitParams::fromConfig(node.child("inertial", true));
+  p.cameras = node.get<std::vector<int>>("cameras", p.cameras);
+  for (const int c : p.cameras) {
+    if (c < 0 || c > 16) node.fail("cameras", "camera indices must lie in [0, 16]");
+  }
+  p.init_window_s = node.getInRange<double>("init_window_s", p.init_window_s, 0.05, 10.0);
+  p.keyframe_max_interval_s = node.getInRange<double>("keyframe_max_interval_s", p.keyframe_max_interval_s, 0.05, 10.0);
+  p.keyframe_min_interval_s = node.getInRange<double>("keyframe_min_interval_s", p.keyframe_min_interval_s, 0.0, 10.0);
+  p.keyframe_tracked_ratio = node.getInRange<double>("keyframe_tracked_ratio", p.keyframe_tracked_ratio, 0.1, 1.0);
+  p.local_keyframes = node.getInRange<int>("local_keyframes", p.local_keyframes, 1, 200);
+  p.triangulation_neighbours = node.getInRange<int>("triangulation_neighbours", p.triangulation_neighbours, 1, 100);
+  p.local_ba_window = node.getInRange<int>("local_ba_window", p.local_ba_window, 2, 100);
+  p.inertial_init_after_s = node.getInRange<double>("inertial_init_after_s", p.inertial_init_after_s, 0.5, 60.0);
+  p.inertial_init_min_keyframes = node.getInRange<int>("inertial_init_min_keyframes", p.inertial_init_min_keyframes, 3, 1000);
+  p.inertial_refine_after_s = node.get<std::vector<double>>("inertial_refine_after_s", p.inertial_refine_after_s);
+  p.full_ba_iterations = node.getInRange<int>("full_ba_iterations", p.full_ba_iterations, 1, 1000);
+  p.point_min_found_ratio = node.getInRange<double>("point_min_found_ratio", p.point_min_found_ratio, 0.0, 1.0);
+  p.max_premap_frames = node.getInRange<int>("max_premap_frames", p.max_premap_frames, 0, 100000);
+  p.max_lost_s = node.getInRange<double>("max_lost_s", p.max_lost_s, 0.1, 60.0);
+  return p;
+}
+
+}  // namespace mvp

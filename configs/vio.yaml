@@ -13,7 +13,9 @@ modules:
       slam:
         cameras: []            # empty = every rig camera; [0] = cam0 only (the one-camera ablation)
         extractor: {features_per_camera: 1000}
-        initializer: {camera: 0}
+        # Ours: at 30 Hz the two-view test passes at the first frame with just enough parallax, with
+        # ~60 points that tracking loses within frames; 100 waits for a map that holds.
+        initializer: {camera: 0, two_view: {min_triangulated: 100}}
   - name: trajectory
     type: trajectory_sink
     params:

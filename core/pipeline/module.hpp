@@ -22,6 +22,9 @@ struct RunContext {
   const Rig* rig = nullptr;
   // cam0 pose in the plan frame at the anchoring time (init_pose.tum), when the dataset has one.
   std::optional<StampedPose> init_pose;
+  // pipeline.threads 0: the run must repeat bit for bit, so modules keep their own work on one thread too
+  // (threads change heap addresses, and with them Ceres' orderings and the last bits of its solutions).
+  bool deterministic = true;
 };
 
 class Module {

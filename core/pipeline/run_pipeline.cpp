@@ -101,6 +101,7 @@ nlohmann::json runPipeline(const RunOptions& options) {
   context.output_dir = options.output_dir;
   context.rig = &rig;
   context.init_pose = readInitPose(dataset_dir);
+  context.deterministic = threads == 0;
   config.write((fs::path(options.output_dir) / "config.yaml").string());
 
   // 3. Run.

@@ -46,8 +46,23 @@ bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector
   return true;
 }
 
-void ImuBuffer::dropBefore(double t) {
-  while (samples_.size() > 2 && samples_[1].t <= t) samples_.pop_front();
+std::optional<NavState> ImuBuffer::propagate(const NavState& from, const ImuBias& bias, double t,
+                                             const Eigen::Vector3d& gravity_world) const {
+  const double t0 = std::min(from.t, t), t1 = std::max(from.t, t);
+  if (!covers(t0, t1)) return std::nullopt;
+  std::vector<ImuSample> samples = slice(t0, t1);
+  // Clip to [t0, t1] with interpolated end samples, then walk from `from` towards t.
+  const ImuSample first = interpolateImu(samples[0], samples[1], t0);
+  const ImuSample last = interpolateImu(samples[samples.size() - 2], samples.back(), t1);
+  std::erase_if(samples, [&](const ImuSample& s) { return s.t <= t0 || s.t >= t1; });
+  samples.insert(samples.begin(), first);
+  samples.push_back(last);
+  if (t < from.t) std::reverse(samples.begin(), samples.end());
+  NavState state = from;
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
+    state = mvp::propagate(state, samples[k], samples[k + 1], bias, gravity_world);
+  }
+  return state;
 }
 
 }  // namespace mvp

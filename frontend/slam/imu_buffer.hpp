@@ -1,12 +1,14 @@
 #pragma once
-// The IMU samples a tracker still needs, in time order: preintegration between keyframes and frames,
-// the gyro rotation for matching, and propagation of frames that are not tracked. Samples older than
-// what the caller says it still needs are dropped, so a long run keeps a few seconds only.
+// The IMU samples of a run, in time order: preintegration between keyframes and frames, the gyro
+// rotation for matching, and strapdown propagation of frames that cannot be tracked. All samples are
+// kept (56 bytes each: about 11 MB for 200 s at 1 kHz), so a frame of any time can be reached.
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/imu.hpp"
+#include "core/imu_strapdown.hpp"
 #include "factors/imu_preintegrator.hpp"
 
 namespace mvp {
@@ -22,8 +24,10 @@ class ImuBuffer {
                                                  const PreintegrationParams& params) const;
   // Mean specific force and angular rate over [t0, t1] (a level and bias guess at rest).
   bool mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector3d* gyro) const;
-  // Drops the samples before t (keeping one at or before it, for interpolation).
-  void dropBefore(double t);
+  // `from` carried to time t (earlier or later) by strapdown integration; nullopt when the buffer does
+  // not cover the interval.
+  std::optional<NavState> propagate(const NavState& from, const ImuBias& bias, double t,
+                                    const Eigen::Vector3d& gravity_world) const;
 
  private:
   std::vector<ImuSample> slice(double t0, double t1) const;

@@ -46,7 +46,7 @@ VisualInertialSlam::VisualInertialSlam(const Rig& rig, const VisualInertialSlamP
   atlas_.createMap();
 }
 
-// Cameras are extracted concurrently: they are independent, and the result does not depend on the order.
+// Cameras are extracted concurrently when allowed: they are independent.
 RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& images) const {
   RigFrame frame;
   frame.t = t;
@@ -57,7 +57,7 @@ RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& image
     const std::size_t i = static_cast<std::size_t>(c);
     if (i >= images.size() || images[i].empty()) continue;
     const auto work = [&, i] { frame.cameras[i] = extractor_.extract(grayscale(images[i]), rig_.cameras[i], static_cast<int>(i)); };
-    if (workers.size() + 1 < params_.cameras.size()) {
+    if (params_.parallel_extraction && workers.size() + 1 < params_.cameras.size()) {
       workers.emplace_back(work);
     } else {
       work();
@@ -81,12 +81,6 @@ void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& imag
     track(index, frame);
   }
   counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - extracted).count();
-  // Keep the IMU the next preintegrations need: from the oldest frame still waiting for the first map,
-  // else from the last keyframe.
-  double keep_from = t;
-  if (!premap_.empty()) keep_from = premap_.front().frame.t;
-  if (last_keyframe_) keep_from = std::min(keep_from, atlas_.activeMap().keyFrame(*last_keyframe_).t);
-  imu_.dropBefore(keep_from - 0.1);
 }
 
 void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
@@ -213,7 +207,9 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   {
     const std::shared_lock lock(map.mutex());
     local = localPoints(map);
-    tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, params_.tracking);
+    LocalMapTrackingParams tracking = params_.tracking;
+    if (inertial_initialized_) tracking.min_inliers = params_.min_inliers_inertial;
+    tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, tracking);
   }
   const KeyFrame& reference = map.keyFrame(*last_keyframe_);
   spdlog::trace("frame t={:.3f}: {} local points, {} matches, {} inliers, p=({:.2f} {:.2f} {:.2f}) predicted ({:.2f} {:.2f} {:.2f})",
@@ -223,11 +219,27 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   if (!tracked.tracked) {
     ++counters_.lost;
     const double lost_for = frame.t - (last_tracked_ ? last_tracked_->first : reference.t);
-    if (inertial_initialized_) {
-      frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * predicted, false};
-      ++counters_.imu_propagated;
+    if (lost_for > (inertial_initialized_ ? params_.max_lost_s : params_.max_lost_before_imu_s)) {
+      resetMap();
+      return;
     }
-    if (lost_for > params_.max_lost_s) resetMap();
+    if (!inertial_initialized_) return;
+    frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * predicted, false};
+    ++counters_.imu_propagated;
+    // Carried by the IMU, the rig still makes keyframes: their points, triangulated with the IMU's
+    // baselines, are what tracking finds again after a view without enough map.
+    if (frame.t - reference.t < params_.lost_keyframe_interval_s) return;
+    LocalMapTrackingResult carried;
+    carried.T_world_imu = predicted;
+    for (const CameraFeatures& camera : frame.cameras) carried.points.emplace_back(camera.size());
+    KeyFrameId keyframe;
+    {
+      const std::unique_lock lock(map.mutex());
+      keyframe = insertKeyFrame(map, frame, carried);
+    }
+    ++counters_.keyframes_while_lost;
+    frames_[index] = {frame.t, keyframe, SE3(), false};
+    localMapping(map, keyframe);
     return;
   }
   ++counters_.tracked;
@@ -466,12 +478,31 @@ std::optional<SE3> VisualInertialSlam::framePose(std::size_t index) const {
   return map.keyFrame(*f.reference).T_world_imu * f.T_reference_imu;
 }
 
+std::optional<SE3> VisualInertialSlam::propagatedPose(double t) const {
+  if (!inertial_initialized_) return std::nullopt;
+  const Map& map = atlas_.activeMap();
+  const KeyFrame* nearest = nullptr;
+  for (const auto& [id, kf] : map.keyFrames()) {
+    if (!nearest || std::abs(kf.t - t) < std::abs(nearest->t - t)) nearest = &kf;
+  }
+  if (!nearest || std::abs(nearest->t - t) > params_.max_dead_reckoning_s) return std::nullopt;
+  NavState state;
+  state.t = nearest->t;
+  state.R_world_imu = nearest->T_world_imu.rotation();
+  state.p_world = nearest->T_world_imu.translation();
+  state.v_world = nearest->velocity;
+  const std::optional<NavState> propagated = imu_.propagate(state, nearest->bias, t, preintegration_.gravity);
+  if (!propagated) return std::nullopt;
+  return propagated->pose();
+}
+
 nlohmann::json VisualInertialSlam::statistics() const {
   const Map& map = atlas_.activeMap();
   return {{"frames", counters_.frames},
           {"frames_tracked", counters_.tracked},
           {"frames_lost", counters_.lost},
           {"frames_imu_propagated", counters_.imu_propagated},
+          {"keyframes_while_lost", counters_.keyframes_while_lost},
           {"frames_tracked_before_the_map", counters_.premap_tracked},
           {"map_resets", counters_.map_resets},
           {"keyframes_created", counters_.keyframes},

@@ -47,6 +47,7 @@ struct VisualInertialSlamParams {
   LocalBundleAdjustmentParams local_ba;
   InertialInitParams inertial;
   std::vector<int> cameras;               // rig cameras used; empty = all
+  bool parallel_extraction = true;        // one thread per camera (off in the deterministic mode)
   double init_window_s = 1.0;             // oldest reference frame of the two-view initialization
   double keyframe_max_interval_s = 0.5;   // ORB-SLAM3 (inertial): at least two keyframes per second
   // Ours: stands in for ORB-SLAM3's "local mapping is idle" condition, which the sequential mode
@@ -66,6 +67,12 @@ struct VisualInertialSlamParams {
   // is initialized there is nothing to propagate with, after it the IMU prediction has drifted too far
   // to find the map again.
   double max_lost_s = 3.0;
+  int min_inliers_inertial = 15;          // ORB-SLAM3: a frame with the IMU initialized is tracked with 15
+  double lost_keyframe_interval_s = 0.3;  // keyframes at the IMU's pose while lost
+  // Frames without a pose are dead-reckoned from the nearest keyframe at most this far (error ~ t^3).
+  double max_dead_reckoning_s = 5.0;
+  // Before the IMU is initialized a lost map has nothing to carry it on: given up after this.
+  double max_lost_before_imu_s = 0.3;
 
   static VisualInertialSlamParams fromConfig(const ConfigNode& node);
 };
@@ -92,6 +99,11 @@ class VisualInertialSlam {
   // Body pose of frame `index` (in processFrame order) in the SLAM world frame (gravity-aligned once
   // the IMU is initialized), if it has one.
   std::optional<SE3> framePose(std::size_t index) const;
+  // The body pose at IMU time t dead-reckoned from the keyframe nearest in time (forwards or backwards),
+  // for frames that have no pose of their own (before the map, lost, in a map given up); needs the IMU
+  // initialized.
+  std::optional<SE3> propagatedPose(double t) const;
+  double frameTime(std::size_t index) const { return frames_.at(index).t; }
   std::size_t frameCount() const { return frames_.size(); }
   bool inertialInitialized() const { return inertial_initialized_; }
   double inertialInitTime() const { return inertial_init_time_; }
@@ -141,6 +153,7 @@ class VisualInertialSlam {
 
   struct Counters {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
+    std::size_t keyframes_while_lost = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     double inertial_scale = 0.0;
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;  // tracking_s includes mapping_s

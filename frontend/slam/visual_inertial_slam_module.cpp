@@ -9,8 +9,9 @@
 // Output: poses are emitted at the end of the run from the final keyframe estimates (ORB-SLAM3's way of
 // writing a trajectory: each frame relative to its reference keyframe), in the plan frame when the
 // dataset has init_pose.tum (a yaw + translation that puts cam0 on it at its time; the SLAM world is
-// gravity-aligned already), else in the SLAM world frame. map.ply holds the points, coloured by the
-// camera that created them.
+// gravity-aligned already), else in the SLAM world frame. Frames the SLAM has no pose for (before its
+// map, lost, or in a map given up) are dead-reckoned from the nearest keyframe of the final map. map.ply
+// holds the points, coloured by the camera that created them.
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -40,6 +41,7 @@ class VisualInertialSlamModule : public Module {
   void start(const RunContext& context) override {
     if (!context.rig || context.rig->cameras.empty()) throw Error(name(), "", "visual_inertial_slam: the rig has no camera");
     rig_ = context.rig;
+    params_.parallel_extraction = !context.deterministic;
     slam_ = std::make_unique<VisualInertialSlam>(*rig_, params_);
     used_ = params_.cameras;
     if (used_.empty()) {
@@ -70,6 +72,7 @@ class VisualInertialSlamModule : public Module {
     nlohmann::json r = slam_ ? slam_->statistics() : nlohmann::json::object();
     r["poses"] = poses_;
     r["frames_without_pose"] = without_pose_;
+    r["frames_dead_reckoned_at_output"] = propagated_;
     r["frames_dropped"] = dropped_;
     r["track_every"] = track_every_;
     r["output"] = "every frame, from the final keyframe estimates at the end of the run";
@@ -143,7 +146,12 @@ class VisualInertialSlamModule : public Module {
   void emitTrajectory(Emitter& out) {
     // Tracked frames from the SLAM; the frames in between (track_every > 1) interpolated.
     std::vector<std::optional<SE3>> poses(times_.size());
-    for (std::size_t k = 0; k < tracked_index_.size(); ++k) poses[tracked_index_[k]] = slam_->framePose(k);
+    for (std::size_t k = 0; k < tracked_index_.size(); ++k) {
+      poses[tracked_index_[k]] = slam_->framePose(k);
+      if (poses[tracked_index_[k]]) continue;
+      poses[tracked_index_[k]] = slam_->propagatedPose(slam_->frameTime(k));
+      if (poses[tracked_index_[k]]) ++propagated_;
+    }
     fillBetweenTracked(&poses);
     const std::optional<Pose4Dof> anchor = anchorCorrection(poses);
     anchor_ = anchor ? "init_pose" : (init_pose_ ? "init_pose not reached: SLAM world frame" : "SLAM world frame");
@@ -212,7 +220,7 @@ class VisualInertialSlamModule : public Module {
   std::vector<std::size_t> tracked_index_;  // the frames given to the SLAM, in its order
   Pose4Dof correction_;
   std::string anchor_ = "none";
-  std::size_t poses_ = 0, without_pose_ = 0, dropped_ = 0;
+  std::size_t poses_ = 0, without_pose_ = 0, dropped_ = 0, propagated_ = 0;
 };
 
 }  // namespace

@@ -28,6 +28,10 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.point_min_found_ratio = node.getInRange<double>("point_min_found_ratio", p.point_min_found_ratio, 0.0, 1.0);
   p.max_premap_frames = node.getInRange<int>("max_premap_frames", p.max_premap_frames, 0, 100000);
   p.max_lost_s = node.getInRange<double>("max_lost_s", p.max_lost_s, 0.1, 60.0);
+  p.min_inliers_inertial = node.getInRange<int>("min_inliers_inertial", p.min_inliers_inertial, 3, 100000);
+  p.lost_keyframe_interval_s = node.getInRange<double>("lost_keyframe_interval_s", p.lost_keyframe_interval_s, 0.01, 10.0);
+  p.max_dead_reckoning_s = node.getInRange<double>("max_dead_reckoning_s", p.max_dead_reckoning_s, 0.0, 1000.0);
+  p.max_lost_before_imu_s = node.getInRange<double>("max_lost_before_imu_s", p.max_lost_before_imu_s, 0.0, 60.0);
   return p;
 }
 

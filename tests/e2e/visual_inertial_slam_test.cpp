@@ -1,0 +1,160 @@
+// End to end: the visual-inertial SLAM (configs/vio.yaml) on a short sequence of the demo site, rendered
+// once per test program, and on degraded copies of it (black frames, a camera missing, an IMU gap), plus
+// a start standing still for 10 s.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "core/io/tum.hpp"
+#include "core/pipeline/run_pipeline.hpp"
+#include "eval/run_evaluation.hpp"
+#include "sim/simulation.hpp"
+#include "tests/support/shared_data.hpp"
+
+namespace mvp {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kConfigs = std::string(MVP_SOURCE_DIR) + "/configs";
+
+// The demo site and rig, `standing_s` at rest then walking, `duration_s` in all.
+std::string renderSequence(const std::string& dir, double standing_s, double duration_s) {
+  const std::string scenario = dir + "/scenario.yaml";
+  std::ofstream(scenario) << "base: " << kConfigs << "/scenarios/demo.yaml\n"
+                          << "trajectory: {tour: {waypoints: 6, standing_s: " << standing_s
+                          << ", turn_in_place_every_s: 40.0}}\n"
+                          << "rig: {calibration: " << kConfigs << "/scenarios/demo_rig/imucam.yaml, imu: " << kConfigs
+                          << "/scenarios/demo_rig/imu.yaml, resolution_scale: 0.35}\n";
+  sim::SimulateOptions options;
+  options.scenario = scenario;
+  options.out_dir = dir + "/dataset";
+  options.duration_s = duration_s;
+  options.threads = 2;
+  sim::simulateToDataset(options);
+  return options.out_dir;
+}
+
+// 15 s: 2 s at rest, then walking.
+const std::string& shortSequence() {
+  static const std::string dataset = renderSequence(test::scratchDir(), 2.0, 15.0);
+  return dataset;
+}
+
+nlohmann::json runVio(const std::string& dataset, const std::string& out, std::vector<std::string> overrides = {}) {
+  RunOptions run;
+  run.config_path = kConfigs + "/vio.yaml";
+  run.dataset_dir = dataset;
+  run.output_dir = out;
+  run.show_progress = false;
+  run.overrides = std::move(overrides);
+  return runPipeline(run);
+}
+
+eval::TrajectoryEvaluation evaluate(const std::string& dataset, const std::string& run) {
+  eval::EvaluationRequest request;
+  request.dataset_dir = dataset;
+  request.run_dir = run;
+  return eval::evaluateRun(request).trajectory;
+}
+
+std::string slurp(const std::string& path) {
+  std::ostringstream text;
+  text << std::ifstream(path).rdbuf();
+  return text.str();
+}
+
+// A copy of the dataset to damage.
+std::string copyDataset(const std::string& from, const std::string& to) {
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  return to;
+}
+
+// Keeps the data rows of a csv whose first field (ns) is outside [t0, t1) seconds after the first row.
+void dropRows(const std::string& csv, double t0, double t1) {
+  std::istringstream in(slurp(csv));
+  std::ostringstream out;
+  std::string line;
+  double first = -1.0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out << line << '\n';
+      continue;
+    }
+    const double t = std::stod(line.substr(0, line.find(','))) * 1e-9;
+    if (first < 0) first = t;
+    if (t - first >= t0 && t - first < t1) continue;
+    out << line << '\n';
+  }
+  std::ofstream(csv) << out.str();
+}
+
+TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
+  const std::string run = test::scratchDir() + "/run";
+  const nlohmann::json report = runVio(shortSequence(), run);
+  const nlohmann::json& slam = report["modules"]["slam"];
+  EXPECT_TRUE(slam["inertial_initialized"].get<bool>());
+  EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
+  EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 0u);
+  EXPECT_GT(report["keyframes"].get<std::size_t>(), 10u);
+  const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
+  EXPECT_GE(e.coverage, 0.99);
+  EXPECT_LT(e.ape_3d.rmse, 0.25);
+  EXPECT_LT(e.ape_3d.max, 0.6);
+  // Anchored to init_pose.tum, so the plan-frame error is bounded too.
+  EXPECT_LT(e.ape_2d.rmse, 0.5);
+  EXPECT_GT(fs::file_size(run + "/map.ply"), 1000u);
+}
+
+TEST(VisualInertialSlam, TheDeterministicModeRepeatsItsTrajectory) {
+  const std::string dir = test::scratchDir();
+  runVio(shortSequence(), dir + "/a");
+  runVio(shortSequence(), dir + "/b");
+  const std::string a = slurp(dir + "/a/trajectory.tum");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == slurp(dir + "/b/trajectory.tum")) << "the two runs differ";
+}
+
+TEST(VisualInertialSlam, RunsOnOneCamera) {
+  const std::string run = test::scratchDir() + "/run";
+  const nlohmann::json report = runVio(shortSequence(), run, {"modules.slam.params.slam.cameras=[0]"});
+  EXPECT_EQ(report["modules"]["slam"]["frames_without_pose"].get<std::size_t>(), 0u);
+  EXPECT_GE(evaluate(shortSequence(), run).coverage, 0.99);
+}
+
+TEST(VisualInertialSlam, SurvivesBlackFramesAMissingCameraAndAnImuGap) {
+  const std::string dir = test::scratchDir();
+  const std::string dataset = copyDataset(shortSequence(), dir + "/damaged");
+  // 1 s of black frames in both cameras from t = 8 s (15 frames), cam1 missing from 10 to 12 s, no IMU
+  // for 0.3 s at 6 s.
+  for (const char* camera : {"cam0", "cam1"}) {
+    std::vector<fs::path> images;
+    for (const auto& entry : fs::directory_iterator(dataset + "/" + camera + "/data")) images.push_back(entry.path());
+    std::sort(images.begin(), images.end());
+    for (std::size_t i = 120; i < 135 && i < images.size(); ++i) {
+      const cv::Mat image = cv::imread(images[i].string(), cv::IMREAD_UNCHANGED);
+      cv::imwrite(images[i].string(), cv::Mat::zeros(image.size(), image.type()));
+    }
+  }
+  dropRows(dataset + "/cam1/data.csv", 10.0, 12.0);
+  dropRows(dataset + "/imu0/data.csv", 6.0, 6.3);
+  const std::string run = dir + "/run";
+  const nlohmann::json report = runVio(dataset, run);
+  EXPECT_GE(evaluate(dataset, run).coverage, 0.9) << report.dump(1);
+}
+
+TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
+  const std::string dir = test::scratchDir();
+  const std::string dataset = renderSequence(dir, 10.0, 16.0);
+  const std::string run = dir + "/run";
+  const nlohmann::json report = runVio(dataset, run);
+  EXPECT_EQ(report["modules"]["slam"]["frames_without_pose"].get<std::size_t>(), 0u);
+  const eval::TrajectoryEvaluation e = evaluate(dataset, run);
+  EXPECT_GE(e.coverage, 0.99);
+  EXPECT_LT(e.ape_2d.rmse, 0.5);
+}
+
+}  // namespace
+}  // namespace mvp

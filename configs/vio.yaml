@@ -2,7 +2,7 @@
 # the SLAM task. Anchored to the plan at init_pose.tum when the dataset has one.
 description: visual-inertial SLAM on both cameras and the IMU (no floor plan)
 pipeline:
-  threads: 0
+  threads: 3            # one per module (cameras extracted in parallel); 0 = deterministic single thread
 modules:
   - name: source
     type: asl_source

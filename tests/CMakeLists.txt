@@ -28,6 +28,8 @@ foreach(folder core factors backend frontend semantics floorplan sim eval tools 
 endforeach()
 
 # The CLI tests run the program itself.
-if(TARGET test_tools)
-  add_dependencies(test_tools mvp_slam)
-endif()
+foreach(cli_test test_tools test_e2e)
+  if(TARGET ${cli_test})
+    add_dependencies(${cli_test} mvp_slam)
+  endif()
+endforeach()

@@ -12,6 +12,7 @@
 #include "core/pipeline/run_pipeline.hpp"
 #include "eval/run_evaluation.hpp"
 #include "sim/simulation.hpp"
+#include "tests/support/run_cli.hpp"
 #include "tests/support/shared_data.hpp"
 
 namespace mvp {
@@ -50,6 +51,7 @@ nlohmann::json runVio(const std::string& dataset, const std::string& out, std::v
   run.output_dir = out;
   run.show_progress = false;
   run.overrides = std::move(overrides);
+  run.overrides.push_back("pipeline.threads=0");  // deterministic: the assertions hold bit for bit
   return runPipeline(run);
 }
 
@@ -108,13 +110,33 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   EXPECT_GT(fs::file_size(run + "/map.ply"), 1000u);
 }
 
+// Two runs of the program, as a user repeats an experiment. (Within one process the heap's history
+// differs between runs, and with it the addresses that order Ceres' elimination groups: the last bits of
+// a solution then differ.)
 TEST(VisualInertialSlam, TheDeterministicModeRepeatsItsTrajectory) {
   const std::string dir = test::scratchDir();
-  runVio(shortSequence(), dir + "/a");
-  runVio(shortSequence(), dir + "/b");
+  for (const char* run : {"/a", "/b"}) {
+    const test::CliResult result = test::runCli("run --config " + kConfigs + "/vio.yaml --dataset " + shortSequence() +
+                                                " --out " + dir + run + " --set pipeline.threads=0 --no-progress");
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+  }
   const std::string a = slurp(dir + "/a/trajectory.tum");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == slurp(dir + "/b/trajectory.tum")) << "the two runs differ";
+}
+
+TEST(VisualInertialSlam, TheThreadedModeTracksTheSameSequence) {
+  const std::string run = test::scratchDir() + "/run";
+  RunOptions options;
+  options.config_path = kConfigs + "/vio.yaml";  // as shipped: one thread per module
+  options.dataset_dir = shortSequence();
+  options.output_dir = run;
+  options.show_progress = false;
+  const nlohmann::json report = runPipeline(options);
+  EXPECT_GT(report["threads"].get<int>(), 0);
+  const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
+  EXPECT_GE(e.coverage, 0.99);
+  EXPECT_LT(e.ape_3d.rmse, 0.25);
 }
 
 TEST(VisualInertialSlam, RunsOnOneCamera) {

@@ -9,6 +9,7 @@
 #include "backend/optimizer.hpp"
 #include "backend/values.hpp"
 #include "core/error.hpp"
+#include "factors/bias_prior_factor.hpp"
 #include "factors/bias_random_walk_factor.hpp"
 #include "factors/imu_preintegration_factor.hpp"
 #include "factors/reprojection_factor.hpp"
@@ -21,6 +22,8 @@ LocalBundleAdjustmentParams LocalBundleAdjustmentParams::fromConfig(const Config
   p.chi2_threshold = node.getInRange<double>("chi2_threshold", p.chi2_threshold, 0.1, 1000.0);
   p.max_iterations = node.getInRange<int>("max_iterations", p.max_iterations, 1, 1000);
   p.reintegrate_bias_change = node.getInRange<double>("reintegrate_bias_change", p.reintegrate_bias_change, 0.0, 1.0);
+  p.bias_prior_gyro = node.getInRange<double>("bias_prior_gyro", p.bias_prior_gyro, 1e-6, 10.0);
+  p.bias_prior_accel = node.getInRange<double>("bias_prior_accel", p.bias_prior_accel, 1e-6, 10.0);
   return p;
 }
 
@@ -185,6 +188,9 @@ LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::
     graph.fix(B(*before));
   } else {
     graph.fix(X(window.front()));
+    // The whole chain is free: without a prior the bias trades against the scale along straight walks
+    // (ORB-SLAM3's full inertial BA keeps one too).
+    graph.emplace<BiasPriorFactor>(B(window.front()), ImuBias(), params.bias_prior_gyro, params.bias_prior_accel);
   }
 
   LocalBundleAdjustmentSummary summary;

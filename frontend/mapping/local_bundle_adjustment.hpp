@@ -12,7 +12,7 @@
 // imu_preintegration and bias_random_walk factors. The keyframe before the window enters with its
 // whole state fixed (it holds position and yaw, gravity holds roll and pitch); without one (the window
 // starts at the map's first keyframe, the full inertial BA after initialization) the first pose is
-// fixed. Points and fixed observers as in the visual case.
+// fixed and its bias held by a zero-mean prior. Points and fixed observers as in the visual case.
 //
 // The caller holds the map's unique lock.
 #include <vector>
@@ -30,8 +30,13 @@ struct LocalBundleAdjustmentParams {
   // Inertial: a keyframe's preintegration is integrated again when the bias it was linearized about
   // moved more than this (rad/s or m/s^2, max component) from the estimate.
   double reintegrate_bias_change = 0.01;
+  // Inertial, window without a fixed predecessor: a zero-mean prior on the first bias (the inertial
+  // initializer's sigmas).
+  double bias_prior_gyro = 0.1;    // rad/s
+  double bias_prior_accel = 0.05;  // m/s^2
 
-  // Keys: pixel_sigma, chi2_threshold, max_iterations, reintegrate_bias_change; all optional.
+  // Keys: pixel_sigma, chi2_threshold, max_iterations, reintegrate_bias_change, bias_prior_gyro,
+  // bias_prior_accel; all optional.
   static LocalBundleAdjustmentParams fromConfig(const ConfigNode& node);
 };
 

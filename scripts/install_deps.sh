@@ -13,6 +13,7 @@ PACKAGES=(
   libsqlite3-dev libzstd-dev liblz4-dev libzip-dev
   python3
   python3-onnx  # the segmenter tests write a tiny ONNX model with it
+  python3-yaml  # scripts/vio_benchmark.py reads the suite file
 )
 
 # `--fuzz` adds what `make fuzz` needs (clang with the libFuzzer runtime).

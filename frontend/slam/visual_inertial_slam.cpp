@@ -154,7 +154,7 @@ void VisualInertialSlam::trackPremapFrames(Map& map) {
   premap_.clear();
 }
 
-SE3 VisualInertialSlam::predictPose(double t) const {
+VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
   const Map& map = atlas_.activeMap();
   if (inertial_initialized_) {
     const KeyFrame& kf = map.keyFrame(*last_keyframe_);
@@ -164,9 +164,18 @@ SE3 VisualInertialSlam::predictPose(double t) const {
       state.R_world_imu = kf.T_world_imu.rotation();
       state.p_world = kf.T_world_imu.translation();
       state.v_world = kf.velocity;
-      return imu_.preintegrate(kf.t, t, kf.bias, preintegration_)->predict(state, kf.bias).pose();
+      const auto preintegrated = imu_.preintegrate(kf.t, t, kf.bias, preintegration_);
+      const SE3 pose = preintegrated->predict(state, kf.bias).pose();
+      // The preintegration's own noise plus what it does not hold: the keyframe's pose and velocity.
+      const Eigen::Matrix<double, 9, 9>& cov = preintegrated->result().covariance;
+      const double dt = t - kf.t;
+      PosePrior prior{pose,
+                      std::sqrt(cov.block<3, 3>(0, 0).trace() / 3.0) + params_.prior_rotation_floor_rad,
+                      std::sqrt(cov.block<3, 3>(6, 6).trace() / 3.0) + params_.prior_translation_floor_m +
+                          params_.prior_velocity_sigma * dt};
+      return {pose, prior};
     }
-    return kf.T_world_imu;
+    return {kf.T_world_imu, std::nullopt};
   }
   const auto& [t1, T1] = *last_tracked_;
   Eigen::Matrix3d dR = Eigen::Matrix3d::Identity();
@@ -176,7 +185,7 @@ SE3 VisualInertialSlam::predictPose(double t) const {
     const auto& [t0, T0] = *before_last_tracked_;
     p += (T1.translation() - T0.translation()) * ((t - t1) / (t1 - t0));
   }
-  return SE3(T1.rotation() * dR, p);
+  return {SE3(T1.rotation() * dR, p), std::nullopt};
 }
 
 std::vector<MapPointId> VisualInertialSlam::localPoints(const Map& map) const {
@@ -201,7 +210,8 @@ std::vector<MapPointId> VisualInertialSlam::localPoints(const Map& map) const {
 
 void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   Map& map = atlas_.activeMap();
-  const SE3 predicted = predictPose(frame.t);
+  const Prediction prediction = predictPose(frame.t);
+  const SE3& predicted = prediction.pose;
   std::vector<MapPointId> local;
   LocalMapTrackingResult tracked;
   {
@@ -209,7 +219,8 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
     local = localPoints(map);
     LocalMapTrackingParams tracking = params_.tracking;
     if (inertial_initialized_) tracking.min_inliers = params_.min_inliers_inertial;
-    tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, tracking);
+    tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, tracking,
+                            params_.inertial_tracking_prior ? prediction.prior : std::nullopt);
   }
   const KeyFrame& reference = map.keyFrame(*last_keyframe_);
   spdlog::trace("frame t={:.3f}: {} local points, {} matches, {} inliers, p=({:.2f} {:.2f} {:.2f}) predicted ({:.2f} {:.2f} {:.2f})",

@@ -67,6 +67,13 @@ struct VisualInertialSlamParams {
   // is initialized there is nothing to propagate with, after it the IMU prediction has drifted too far
   // to find the map again.
   double max_lost_s = 3.0;
+  // Once inertial, the IMU's prediction enters the frame's pose optimization as a prior with the
+  // preintegration's sigmas plus these (ours: what the prior does not hold, the keyframe's own pose and
+  // velocity uncertainty).
+  bool inertial_tracking_prior = true;
+  double prior_rotation_floor_rad = 0.0035;  // 0.2 degrees
+  double prior_translation_floor_m = 0.02;
+  double prior_velocity_sigma = 0.1;         // m/s
   int min_inliers_inertial = 15;          // ORB-SLAM3: a frame with the IMU initialized is tracked with 15
   double lost_keyframe_interval_s = 0.3;  // keyframes at the IMU's pose while lost
   // Frames without a pose are dead-reckoned from the nearest keyframe at most this far (error ~ t^3).
@@ -119,7 +126,11 @@ class VisualInertialSlam {
   RigFrame extract(double t, const std::vector<cv::Mat>& images) const;
   void initializeMap(std::size_t index, RigFrame frame);
   void trackPremapFrames(Map& map);
-  SE3 predictPose(double t) const;
+  struct Prediction {
+    SE3 pose;
+    std::optional<PosePrior> prior;  // once the IMU is initialized
+  };
+  Prediction predictPose(double t) const;
   void track(std::size_t index, const RigFrame& frame);
   std::vector<MapPointId> localPoints(const Map& map) const;
   bool needKeyFrame(double t, std::size_t inliers) const;

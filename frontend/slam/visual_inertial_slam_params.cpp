@@ -28,6 +28,10 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.point_min_found_ratio = node.getInRange<double>("point_min_found_ratio", p.point_min_found_ratio, 0.0, 1.0);
   p.max_premap_frames = node.getInRange<int>("max_premap_frames", p.max_premap_frames, 0, 100000);
   p.max_lost_s = node.getInRange<double>("max_lost_s", p.max_lost_s, 0.1, 60.0);
+  p.inertial_tracking_prior = node.get<bool>("inertial_tracking_prior", p.inertial_tracking_prior);
+  p.prior_rotation_floor_rad = node.getInRange<double>("prior_rotation_floor_rad", p.prior_rotation_floor_rad, 1e-6, 1.0);
+  p.prior_translation_floor_m = node.getInRange<double>("prior_translation_floor_m", p.prior_translation_floor_m, 1e-6, 10.0);
+  p.prior_velocity_sigma = node.getInRange<double>("prior_velocity_sigma", p.prior_velocity_sigma, 0.0, 10.0);
   p.min_inliers_inertial = node.getInRange<int>("min_inliers_inertial", p.min_inliers_inertial, 3, 100000);
   p.lost_keyframe_interval_s = node.getInRange<double>("lost_keyframe_interval_s", p.lost_keyframe_interval_s, 0.01, 10.0);
   p.max_dead_reckoning_s = node.getInRange<double>("max_dead_reckoning_s", p.max_dead_reckoning_s, 0.0, 1000.0);

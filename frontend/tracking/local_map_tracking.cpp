@@ -24,7 +24,7 @@ LocalMapTrackingParams LocalMapTrackingParams::fromConfig(const ConfigNode& node
 
 LocalMapTrackingResult trackLocalMap(const Map& map, const std::vector<MapPointId>& local_points,
                                      const std::vector<CameraFeatures>& frame, const Rig& rig, const SE3& predicted,
-                                     const LocalMapTrackingParams& params) {
+                                     const LocalMapTrackingParams& params, const std::optional<PosePrior>& prior) {
   if (frame.size() != rig.cameras.size()) {
     throw Error("local map tracking", "", "the frame has " + std::to_string(frame.size()) + " cameras, the rig " +
                                               std::to_string(rig.cameras.size()));
@@ -74,7 +74,7 @@ LocalMapTrackingResult trackLocalMap(const Map& map, const std::vector<MapPointI
     for (std::size_t c = 0; c < cameras; ++c) result.points[c].assign(frame[c].size(), std::nullopt);
     result.inliers = 0;
     if (static_cast<int>(candidates.size()) < params.min_inliers) break;
-    const PoseOptimizationResult optimized = optimizePose(rig, pose, observations, frame.front().pyramid, params.optimizer);
+    const PoseOptimizationResult optimized = optimizePose(rig, pose, observations, frame.front().pyramid, params.optimizer, prior);
     pose = optimized.T_world_imu;
     result.inliers = optimized.inlier_count;
     for (std::size_t i = 0; i < candidates.size(); ++i) {

@@ -41,8 +41,10 @@ struct LocalMapTrackingResult {
 
 // `frame[c]` are the features of rig camera c; `local_points` the ids to search (unknown ids are an
 // error). Throws mvp::Error when the frame's camera count differs from the rig's.
+// `prior`, when given, constrains the pose in both optimizations (see PosePrior).
 LocalMapTrackingResult trackLocalMap(const Map& map, const std::vector<MapPointId>& local_points,
                                      const std::vector<CameraFeatures>& frame, const Rig& rig, const SE3& predicted,
-                                     const LocalMapTrackingParams& params);
+                                     const LocalMapTrackingParams& params,
+                                     const std::optional<PosePrior>& prior = std::nullopt);
 
 }  // namespace mvp

@@ -10,6 +10,7 @@
 #include "backend/optimizer.hpp"
 #include "backend/values.hpp"
 #include "core/error.hpp"
+#include "factors/pose_prior_factor.hpp"
 
 namespace mvp {
 namespace {
@@ -41,7 +42,8 @@ PoseOptimizerParams PoseOptimizerParams::fromConfig(const ConfigNode& node) {
 }
 
 PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const std::vector<PoseObservation>& observations,
-                                    const ScalePyramid& pyramid, const PoseOptimizerParams& params) {
+                                    const ScalePyramid& pyramid, const PoseOptimizerParams& params,
+                                    const std::optional<PosePrior>& prior) {
   Values values;
   values.insertPose(X(0), initial);
   std::vector<std::unique_ptr<ReprojectionFactor>> factors;
@@ -72,6 +74,7 @@ PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const st
       ++used;
     }
     if (used < 3) throw Error("pose optimization", "", "fewer than 3 usable observations (" + std::to_string(used) + ")");
+    if (prior) graph.emplace<PosePriorFactor>(X(0), prior->pose, prior->sigma_rotation_rad, prior->sigma_translation_m);
     optimizer.optimize(graph, values);
     for (std::size_t i = 0; i < factors.size(); ++i) {
       const std::optional<double> e = whitenedSquaredError(*factors[i], values);

@@ -5,6 +5,7 @@
 // same body pose. Outliers are rejected in rounds: after each round every observation (also those
 // rejected before) is classified by its chi-square at the current pose, and the next round uses the
 // inliers only (ORB-SLAM3's scheme: 4 rounds of 10 iterations, robust loss but in the last round).
+#include <optional>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -38,8 +39,19 @@ struct PoseOptimizationResult {
   std::size_t inlier_count = 0;
 };
 
-// Needs at least 3 observations that project at `initial`; throws mvp::Error otherwise.
+// A prior on the body pose: the IMU's prediction once it is initialized (the inertial factor to the
+// last keyframe with that keyframe's state held, as ORB-SLAM3's PoseInertialOptimizationLastKeyFrame,
+// reduced to the pose it implies).
+struct PosePrior {
+  SE3 pose;
+  double sigma_rotation_rad = 1.0;
+  double sigma_translation_m = 1.0;
+};
+
+// Needs at least 3 observations that project at `initial`; throws mvp::Error otherwise. The prior, when
+// given, enters every round; the inlier test is on the observations only.
 PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const std::vector<PoseObservation>& observations,
-                                    const ScalePyramid& pyramid, const PoseOptimizerParams& params);
+                                    const ScalePyramid& pyramid, const PoseOptimizerParams& params,
+                                    const std::optional<PosePrior>& prior = std::nullopt);
 
 }  // namespace mvp

@@ -114,5 +114,20 @@ TEST(PoseOptimizerParams, ReadsYaml) {
   EXPECT_THROW(PoseOptimizerParams::fromConfig(Config::fromString("{residual: angle}", "t").root()), Error);
 }
 
+// With 3 observations per camera the pose is weakly held: a tight prior at a shifted pose wins, a
+// loose one leaves the observations' own solution, and the inlier test stays on the observations.
+TEST(PoseOptimizer, APriorPullsAWeaklyObservedPoseByItsWeight) {
+  const Frame f = makeFrame(3, 0.0, 5);
+  const SE3 shifted = f.T_world_imu * SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  const PoseOptimizationResult tight =
+      optimizePose(f.rig, f.T_world_imu, f.observations, ScalePyramid{}, PoseOptimizerParams{}, PosePrior{shifted, 1e-5, 1e-5});
+  EXPECT_LT((tight.T_world_imu.translation() - shifted.translation()).norm(), 1e-3);
+  const PoseOptimizationResult loose =
+      optimizePose(f.rig, f.T_world_imu, f.observations, ScalePyramid{}, PoseOptimizerParams{}, PosePrior{shifted, 10.0, 10.0});
+  const PoseOptimizationResult none = optimizePose(f.rig, f.T_world_imu, f.observations, ScalePyramid{}, PoseOptimizerParams{});
+  EXPECT_LT((loose.T_world_imu.translation() - none.T_world_imu.translation()).norm(), 1e-3);
+  EXPECT_EQ(loose.inlier_count, f.observations.size());
+}
+
 }  // namespace
 }  // namespace mvp

@@ -36,6 +36,8 @@ def main():
     parser.add_argument("--cache", default=os.path.expanduser("~/.cache/mvp-slam/vio"))
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/vio_replays"))
     parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
+    parser.add_argument("--reuse-runs", action="store_true",
+                        help="keep run folders that already hold report.json (finish an interrupted batch)")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -56,8 +58,9 @@ def main():
         for config in configs:
             run_dir = cache / "runs" / f"{scenario}__{config.stem}"
             load_before = load_average()
-            run([binary, "run", "--config", str(config), "--dataset", str(dataset), "--out", str(run_dir), "--no-progress"])
-            run([binary, "eval", "--dataset", str(dataset), "--run", str(run_dir), "--out", str(run_dir / "report.json")])
+            if not (args.reuse_runs and (run_dir / "report.json").exists()):
+                run([binary, "run", "--config", str(config), "--dataset", str(dataset), "--out", str(run_dir), "--no-progress"])
+                run([binary, "eval", "--dataset", str(dataset), "--run", str(run_dir), "--out", str(run_dir / "report.json")])
             report = json.loads((run_dir / "report.json").read_text())
             run_json = json.loads((run_dir / "run.json").read_text())
             slam = run_json["modules"].get("slam", {})

@@ -73,7 +73,10 @@ PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const st
       graph.add(std::move(factor));
       ++used;
     }
-    if (used < 3) throw Error("pose optimization", "", "fewer than 3 usable observations (" + std::to_string(used) + ")");
+    if (used < 3) {
+      if (round == 0) throw Error("pose optimization", "", "fewer than 3 usable observations (" + std::to_string(used) + ")");
+      break;  // the rounds rejected nearly everything: the pose stays where the last round left it
+    }
     if (prior) graph.emplace<PosePriorFactor>(X(0), prior->pose, prior->sigma_rotation_rad, prior->sigma_translation_m);
     optimizer.optimize(graph, values);
     for (std::size_t i = 0; i < factors.size(); ++i) {

@@ -48,7 +48,8 @@ struct PosePrior {
   double sigma_translation_m = 1.0;
 };
 
-// Needs at least 3 observations that project at `initial`; throws mvp::Error otherwise. The prior, when
+// Needs at least 3 observations that project at `initial`; throws mvp::Error otherwise. When a later
+// round leaves fewer than 3 inliers the rounds stop there (the caller judges the inlier count). The prior, when
 // given, enters every round; the inlier test is on the observations only.
 PoseOptimizationResult optimizePose(const Rig& rig, const SE3& initial, const std::vector<PoseObservation>& observations,
                                     const ScalePyramid& pyramid, const PoseOptimizerParams& params,

@@ -129,5 +129,13 @@ TEST(PoseOptimizer, APriorPullsAWeaklyObservedPoseByItsWeight) {
   EXPECT_EQ(loose.inlier_count, f.observations.size());
 }
 
+// All observations wrong: the first round runs on them, the later rounds find almost no inliers and stop
+// there instead of failing; the caller sees the low inlier count.
+TEST(PoseOptimizer, RoundsThatRejectNearlyEverythingStopWithoutFailing) {
+  const Frame f = makeFrame(10, 1.0, 8);
+  const PoseOptimizationResult r = optimizePose(f.rig, f.T_world_imu, f.observations, ScalePyramid{}, PoseOptimizerParams{});
+  EXPECT_LT(r.inlier_count, 5u);
+}
+
 }  // namespace
 }  // namespace mvp

@@ -9,7 +9,11 @@ modules:
   - name: slam
     type: visual_inertial_slam
     params:
-      track_every: 1
+      # Frames tracked at most at 15 Hz (every other frame at the Hilti rate of 30 Hz), the others
+      # interpolated: every frame at 30 Hz misses the 2-core budget on the UG1 tour (real-time factor
+      # 1.07). Accuracy against every frame (configs/ablations/vio_every_frame.yaml) is in
+      # benchmarks/results/vio_replays.md: better on three sequences, worse on one. 0 = every frame.
+      tracking_rate_hz: 15
       slam:
         cameras: []            # empty = every rig camera; [0] = cam0 only (the one-camera ablation)
         extractor: {features_per_camera: 1000}

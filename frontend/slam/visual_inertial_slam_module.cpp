@@ -3,8 +3,9 @@
 //
 // Frames: images of the used cameras whose stamps lie within `frame_tolerance_s` form one rig frame; a
 // frame is processed once all its cameras arrived (or a later frame started) and the IMU covers it. With
-// `track_every` = n only every n-th frame is tracked (the budget option); the poses of the others are
-// interpolated between their tracked neighbours (slerp and linear position).
+// `tracking_rate_hz` caps the rate of the frames given to the SLAM (the budget option; 0 = every
+// frame): a frame is tracked when at least 0.9 / rate has passed since the last tracked one. The poses of
+// the others are interpolated between their tracked neighbours (slerp and linear position).
 //
 // Output: poses are emitted at the end of the run from the final keyframe estimates (ORB-SLAM3's way of
 // writing a trajectory: each frame relative to its reference keyframe), in the plan frame when the
@@ -31,7 +32,7 @@ class VisualInertialSlamModule : public Module {
   void configure(const ConfigNode& params) override {
     params_ = VisualInertialSlamParams::fromConfig(params.child("slam", true));
     frame_tolerance_s_ = params.getInRange<double>("frame_tolerance_s", 0.005, 0.0, 1.0);
-    track_every_ = params.getInRange<int>("track_every", 1, 1, 100);
+    tracking_rate_hz_ = params.getInRange<double>("tracking_rate_hz", 0.0, 0.0, 1000.0);
     write_map_ = params.get<bool>("write_map", true);
   }
 
@@ -74,7 +75,8 @@ class VisualInertialSlamModule : public Module {
     r["frames_without_pose"] = without_pose_;
     r["frames_dead_reckoned_at_output"] = propagated_;
     r["frames_dropped"] = dropped_;
-    r["track_every"] = track_every_;
+    r["tracking_rate_hz"] = tracking_rate_hz_;
+    r["frames_given_to_slam"] = tracked_index_.size();
     r["output"] = "every frame, from the final keyframe estimates at the end of the run";
     r["anchor"] = anchor_;
     r["initializer"] = "two_view";
@@ -120,7 +122,9 @@ class VisualInertialSlamModule : public Module {
       if (!complete || slam_->imuLatest() < t_imu) return;
       const std::size_t index = times_.size();
       times_.push_back(it->second.t_cam);
-      if (index % static_cast<std::size_t>(track_every_) == 0) {
+      const bool due = tracking_rate_hz_ <= 0.0 || tracked_index_.empty() ||
+                       it->second.t_cam - times_[tracked_index_.back()] >= 0.9 / tracking_rate_hz_;
+      if (due) {
         slam_->processFrame(t_imu, it->second.images);
         tracked_index_.push_back(index);
       }
@@ -144,7 +148,7 @@ class VisualInertialSlamModule : public Module {
   }
 
   void emitTrajectory(Emitter& out) {
-    // Tracked frames from the SLAM; the frames in between (track_every > 1) interpolated.
+    // Tracked frames from the SLAM; the frames in between (tracking_rate_hz below the frame rate) interpolated.
     std::vector<std::optional<SE3>> poses(times_.size());
     for (std::size_t k = 0; k < tracked_index_.size(); ++k) {
       poses[tracked_index_[k]] = slam_->framePose(k);
@@ -171,7 +175,7 @@ class VisualInertialSlamModule : public Module {
   }
 
   // Linear interpolation of position and slerp of rotation between the tracked frames around each
-  // untracked one (track_every > 1 only).
+  // untracked one (a capped tracking rate only).
   void fillBetweenTracked(std::vector<std::optional<SE3>>* poses) const {
     for (std::size_t k = 0; k + 1 < tracked_index_.size(); ++k) {
       const std::size_t a = tracked_index_[k], b = tracked_index_[k + 1];
@@ -205,7 +209,7 @@ class VisualInertialSlamModule : public Module {
 
   VisualInertialSlamParams params_;
   double frame_tolerance_s_ = 0.005;
-  int track_every_ = 1;
+  double tracking_rate_hz_ = 0.0;
   bool write_map_ = true;
 
   const Rig* rig_ = nullptr;

@@ -69,6 +69,17 @@ inline BodyState bodyStateAt(double t) {
   return s;
 }
 
+// The same state as a navigation state (IMU = body).
+inline NavState navStateAt(double t) {
+  const BodyState s = bodyStateAt(t);
+  NavState state;
+  state.t = t;
+  state.R_world_imu = s.T_world_body.rotation();
+  state.p_world = s.T_world_body.translation();
+  state.v_world = s.velocity;
+  return state;
+}
+
 // Exact samples at `rate_hz` over [t0, t1] (both ends included), with a constant bias added.
 inline std::vector<ImuSample> imuSamples(double t0, double t1, double rate_hz, const ImuBias& bias) {
   std::vector<ImuSample> samples;

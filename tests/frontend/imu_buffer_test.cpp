@@ -14,27 +14,17 @@ ImuBuffer bufferOver(double t0, double t1) {
   return buffer;
 }
 
-NavState stateAt(double t) {
-  const test::BodyState s = test::bodyStateAt(t);
-  NavState state;
-  state.t = t;
-  state.R_world_imu = s.T_world_body.rotation();
-  state.p_world = s.T_world_body.translation();
-  state.v_world = s.velocity;
-  return state;
-}
-
 TEST(ImuBuffer, PropagatesForwardsAndBackwardsBetweenSamples) {
   const ImuBuffer buffer = bufferOver(0.0, 4.0);
   const Eigen::Vector3d gravity(0, 0, -9.81);
   for (const auto& [from, to] : {std::pair{1.0005, 2.3333}, std::pair{3.2, 1.7}}) {
-    const std::optional<NavState> state = buffer.propagate(stateAt(from), ImuBias(), to, gravity);
+    const std::optional<NavState> state = buffer.propagate(test::navStateAt(from), ImuBias(), to, gravity);
     ASSERT_TRUE(state);
     EXPECT_NEAR(state->t, to, 1e-12);
-    EXPECT_LT((state->p_world - stateAt(to).p_world).norm(), 1e-4) << from << " -> " << to;
-    EXPECT_LT((state->v_world - stateAt(to).v_world).norm(), 1e-4) << from << " -> " << to;
+    EXPECT_LT((state->p_world - test::navStateAt(to).p_world).norm(), 1e-4) << from << " -> " << to;
+    EXPECT_LT((state->v_world - test::navStateAt(to).v_world).norm(), 1e-4) << from << " -> " << to;
   }
-  EXPECT_FALSE(buffer.propagate(stateAt(3.0), ImuBias(), 4.5, gravity));
+  EXPECT_FALSE(buffer.propagate(test::navStateAt(3.0), ImuBias(), 4.5, gravity));
 }
 
 TEST(ImuBuffer, PreintegratesWhatItCoversAndIgnoresOutOfOrderSamples) {
@@ -46,8 +36,8 @@ TEST(ImuBuffer, PreintegratesWhatItCoversAndIgnoresOutOfOrderSamples) {
   params.gyro_noise_density = 1e-4;
   params.accel_noise_density = 1e-3;
   const auto pre = buffer.preintegrate(0.25, 0.75, ImuBias(), params);
-  const NavState predicted = pre->predict(stateAt(0.25), ImuBias());
-  EXPECT_LT((predicted.p_world - stateAt(0.75).p_world).norm(), 1e-4);
+  const NavState predicted = pre->predict(test::navStateAt(0.25), ImuBias());
+  EXPECT_LT((predicted.p_world - test::navStateAt(0.75).p_world).norm(), 1e-4);
   EXPECT_THROW(buffer.preintegrate(0.5, 1.5, ImuBias(), params), Error);
   Eigen::Vector3d accel, gyro;
   EXPECT_TRUE(buffer.mean(0.0, 0.1, &accel, &gyro));

@@ -111,7 +111,6 @@ class VisualInertialSlam {
   // initialized.
   std::optional<SE3> propagatedPose(double t) const;
   double frameTime(std::size_t index) const { return frames_.at(index).t; }
-  std::size_t frameCount() const { return frames_.size(); }
   bool inertialInitialized() const { return inertial_initialized_; }
   double inertialInitTime() const { return inertial_init_time_; }
   const Map& map() const { return atlas_.activeMap(); }

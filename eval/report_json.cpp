@@ -71,6 +71,7 @@ json wallReportJson(const WallEvaluation& e) {
   json detection = countsJson(e.detection);
   detection["ground_truth_walls"] = e.ground_truth_walls;
   detection["reference_walls"] = e.reference_walls;
+  detection["reference_faces"] = e.reference_faces;
   detection["map_support_checked"] = e.map_support_checked;
   detection["detections"] = e.detections.size();
   detection["duplicates"] = countStatus(e, DetectionStatus::kDuplicate);

@@ -38,8 +38,12 @@ EvaluationInputs resolveInputs(const EvaluationRequest& request, const std::opti
     throw Error("eval", "", "no estimate: give --run DIR (with trajectory.tum) or --est FILE.tum");
   }
   if (dataset) inputs.walls_gt = dataset->path("walls_gt.json");
+  if (!request.walls_path.empty()) {
+    if (!fs::exists(request.walls_path)) throw Error(request.walls_path, "", "walls file not found");
+    inputs.walls = request.walls_path;
+  }
   if (!request.run_dir.empty()) {
-    inputs.walls = existingOrEmpty(fs::path(request.run_dir) / "walls.json");
+    if (request.walls_path.empty()) inputs.walls = existingOrEmpty(fs::path(request.run_dir) / "walls.json");
     inputs.map = existingOrEmpty(fs::path(request.run_dir) / "map.ply");
   }
   return inputs;
@@ -87,6 +91,10 @@ RunEvaluation evaluateRun(const EvaluationRequest& request) {
     const std::vector<Eigen::Vector3d> map_points =
         has_map ? readPlyPoints(evaluation.inputs.map) : std::vector<Eigen::Vector3d>{};
     evaluation.walls = evaluateWalls(evaluation.ground_truth_walls, evaluation.detected_walls, map_points, has_map);
+    WallRules per_face;
+    per_face.group_collinear_faces = false;
+    evaluation.walls_per_face =
+        evaluateWalls(evaluation.ground_truth_walls, evaluation.detected_walls, map_points, has_map, per_face);
   }
   return evaluation;
 }
@@ -97,6 +105,7 @@ nlohmann::json reportJson(const RunEvaluation& evaluation) {
     const nlohmann::json walls = wallReportJson(*evaluation.walls);
     for (const auto& [key, value] : walls.items()) report[key] = value;
   }
+  if (evaluation.walls_per_face) report["wall_detection_per_face"] = wallReportJson(*evaluation.walls_per_face)["wall_detection"];
   report["inputs"] = {{"reference", evaluation.inputs.reference},
                       {"estimate", evaluation.inputs.estimate},
                       {"estimate_frame", estimateFrameName(evaluation.inputs.estimate_frame)},

@@ -20,6 +20,7 @@ struct EvaluationRequest {
   std::string run_dir;         // trajectory.tum, walls.json, map.ply
   std::string reference_path;  // overrides dataset_dir/groundtruth.tum
   std::string estimate_path;   // overrides run_dir/trajectory.tum
+  std::string walls_path;      // overrides run_dir/walls.json (e.g. one variant of a wall ablation)
   EstimateFrame estimate_frame = EstimateFrame::kCam0;
   std::string calibration_path;  // Kalibr imucam file for --est-frame imu (else the dataset's calib/)
   TrajectoryRules rules;
@@ -43,6 +44,8 @@ struct RunEvaluation {
   std::vector<Wall> ground_truth_walls;
   std::vector<Wall> detected_walls;
   std::optional<WallEvaluation> walls;  // when walls_gt.json exists
+  // The same with every ground-truth face a wall of its own (the protocol before faces were grouped).
+  std::optional<WallEvaluation> walls_per_face;
 };
 
 // Throws mvp::Error naming the file for every missing or malformed input.

@@ -12,13 +12,60 @@ namespace {
 
 Segment2 segmentOf(const WallFace& face) { return {face.p0, face.p1}; }
 
-bool isSupported(const WallFace& wall, const std::vector<Eigen::Vector3d>& points, const WallRules& rules) {
-  const Segment2 segment = segmentOf(wall);
+// Faces of one wall, indices into the ground truth.
+using FaceGroup = std::vector<std::size_t>;
+
+// Whether face b continues face a: the same facing, on a's line, with a small gap along it.
+bool continuesWall(const WallFace& a, const WallFace& b, const WallRules& rules) {
+  const Segment2 sa = segmentOf(a), sb = segmentOf(b);
+  if (lineAngleDeg(sa, sb) > rules.max_angle_deg) return false;
+  if (a.normal.dot(b.normal) <= 0.0) return false;  // the two faces of a thin wall
+  if (meanDistanceToLine(sb, sa) > rules.group_max_offset_m || meanDistanceToLine(sa, sb) > rules.group_max_offset_m) {
+    return false;
+  }
+  const Eigen::Vector2d along = (sa.p1 - sa.p0).normalized();
+  const double a0 = std::min(along.dot(sa.p0), along.dot(sa.p1)), a1 = std::max(along.dot(sa.p0), along.dot(sa.p1));
+  const double b0 = std::min(along.dot(sb.p0), along.dot(sb.p1)), b1 = std::max(along.dot(sb.p0), along.dot(sb.p1));
+  return std::max(a0, b0) - std::min(a1, b1) <= rules.group_max_gap_m;
+}
+
+// Connected components of `faces` under continuesWall (every face alone when grouping is off).
+std::vector<FaceGroup> groupFaces(const std::vector<Wall>& ground_truth, const std::vector<std::size_t>& faces,
+                                  const WallRules& rules) {
+  std::vector<std::size_t> parent(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  if (rules.group_collinear_faces) {
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      for (std::size_t j = i + 1; j < faces.size(); ++j) {
+        if (continuesWall(ground_truth[faces[i]].face, ground_truth[faces[j]].face, rules)) parent[root(j)] = root(i);
+      }
+    }
+  }
+  std::vector<FaceGroup> groups;
+  std::vector<std::optional<std::size_t>> group_of(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    auto& g = group_of[root(i)];
+    if (!g) {
+      g = groups.size();
+      groups.emplace_back();
+    }
+    groups[*g].push_back(faces[i]);
+  }
+  return groups;
+}
+
+bool isSupported(const std::vector<Wall>& ground_truth, const FaceGroup& wall, const std::vector<Eigen::Vector3d>& points,
+                 const WallRules& rules) {
   std::size_t supporting = 0;
   for (const Eigen::Vector3d& p : points) {
-    if (distanceToSegment(p.head<2>(), segment) <= rules.support_distance_m && ++supporting >= rules.min_support_points) {
-      return true;
-    }
+    const bool near = std::any_of(wall.begin(), wall.end(), [&](std::size_t f) {
+      return distanceToSegment(p.head<2>(), segmentOf(ground_truth[f].face)) <= rules.support_distance_m;
+    });
+    if (near && ++supporting >= rules.min_support_points) return true;
   }
   return false;
 }
@@ -27,27 +74,52 @@ double safeRatio(std::size_t numerator, std::size_t denominator) {
   return denominator == 0 ? 0.0 : static_cast<double>(numerator) / static_cast<double>(denominator);
 }
 
-// The ground-truth wall among `candidates` that `detection` lies on with the smallest mean distance.
-std::optional<std::size_t> bestWall(const WallFace& detection, const std::vector<Wall>& ground_truth,
-                                    const std::vector<std::size_t>& candidates, const WallRules& rules,
-                                    double* distance) {
-  std::optional<std::size_t> best;
+// Whether `detection` lies on the wall made of `faces`; when it does, the face it is closest to (mean
+// distance to its line) and that distance.
+std::optional<std::size_t> liesOnWall(const WallFace& detection, const std::vector<Wall>& ground_truth,
+                                      const FaceGroup& faces, const WallRules& rules, double* distance) {
+  const Segment2 d = segmentOf(detection);
+  double overlap = 0.0;
+  std::optional<std::size_t> closest;
+  double closest_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t f : faces) {
+    const Segment2 w = segmentOf(ground_truth[f].face);
+    const double mean_distance = meanDistanceToLine(d, w);
+    if (lineAngleDeg(d, w) > rules.max_angle_deg || mean_distance > rules.max_mean_distance_m) continue;
+    overlap += overlapLength(d, w);
+    if (mean_distance < closest_distance) {
+      closest_distance = mean_distance;
+      closest = f;
+    }
+  }
+  if (!closest || overlap < rules.min_overlap_fraction * d.length()) return std::nullopt;
+  if (distance) *distance = closest_distance;
+  return closest;
+}
+
+// The wall among `walls` that `detection` lies on with the smallest mean distance: (wall, its face).
+std::optional<std::pair<std::size_t, std::size_t>> bestWall(const WallFace& detection, const std::vector<Wall>& ground_truth,
+                                                            const std::vector<FaceGroup>& walls, const WallRules& rules,
+                                                            double* distance) {
+  std::optional<std::pair<std::size_t, std::size_t>> best;
   double best_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t g : candidates) {
-    if (!liesOn(detection, ground_truth[g].face, rules)) continue;
-    const double d = meanDistanceToLine(segmentOf(detection), segmentOf(ground_truth[g].face));
-    if (d < best_distance) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    double d = 0.0;
+    const auto face = liesOnWall(detection, ground_truth, walls[w], rules, &d);
+    if (face && d < best_distance) {
       best_distance = d;
-      best = g;
+      best = std::make_pair(w, *face);
     }
   }
   if (distance) *distance = best_distance;
   return best;
 }
 
-MatchStatus judgeMatch(const Wall& detection, const std::optional<WallFace>& correct_face, const WallRules& rules) {
-  if (!detection.plan_face) return correct_face ? MatchStatus::kMissed : MatchStatus::kRightlyUnmatched;
-  if (correct_face && facesCoincide(*detection.plan_face, *correct_face, rules)) return MatchStatus::kCorrect;
+MatchStatus judgeMatch(const Wall& detection, const std::vector<WallFace>& correct_faces, const WallRules& rules) {
+  if (!detection.plan_face) return correct_faces.empty() ? MatchStatus::kRightlyUnmatched : MatchStatus::kMissed;
+  for (const WallFace& face : correct_faces) {
+    if (facesCoincide(*detection.plan_face, face, rules)) return MatchStatus::kCorrect;
+  }
   return MatchStatus::kWrong;
 }
 
@@ -90,62 +162,73 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
   result.ground_truth_walls = ground_truth.size();
   result.map_support_checked = map_available;
   result.in_reference.assign(ground_truth.size(), false);
-  std::vector<std::size_t> reference;      // visible, supported, not columns
-  std::vector<std::size_t> other_walls;    // as-built walls outside the reference set, not columns
-  std::vector<std::size_t> columns;
+  FaceGroup columns, walls_faces;
   for (std::size_t g = 0; g < ground_truth.size(); ++g) {
-    const Wall& wall = ground_truth[g];
-    if (wall.face.face_class == "column") {
-      columns.push_back(g);
-    } else if (wall.visible && (!map_available || isSupported(wall.face, map_points, rules))) {
-      reference.push_back(g);
-      result.in_reference[g] = true;
+    (ground_truth[g].face.face_class == "column" ? columns : walls_faces).push_back(g);
+  }
+  std::vector<FaceGroup> reference;    // visible, supported walls
+  std::vector<FaceGroup> other_walls;  // as-built walls outside the reference set
+  for (FaceGroup& wall : groupFaces(ground_truth, walls_faces, rules)) {
+    const bool visible = std::any_of(wall.begin(), wall.end(), [&](std::size_t f) { return ground_truth[f].visible; });
+    if (visible && (!map_available || isSupported(ground_truth, wall, map_points, rules))) {
+      for (std::size_t f : wall) result.in_reference[f] = true;
+      result.reference_faces += wall.size();
+      reference.push_back(std::move(wall));
     } else {
-      other_walls.push_back(g);
+      other_walls.push_back(std::move(wall));
     }
   }
+  std::vector<FaceGroup> column_faces;
+  for (std::size_t f : columns) column_faces.push_back({f});
   result.reference_walls = reference.size();
 
   // Each confirmed detection goes to the reference wall it fits best; per wall, the closest one counts.
   result.detections.resize(detected.size());
-  std::vector<std::optional<std::size_t>> representative(ground_truth.size());
-  std::vector<double> representative_distance(ground_truth.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::optional<std::size_t>> representative(reference.size());
+  std::vector<double> representative_distance(reference.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::optional<std::size_t>> wall_of(detected.size());
   for (std::size_t k = 0; k < detected.size(); ++k) {
     DetectionOutcome& outcome = result.detections[k];
     if (detected[k].state != "confirmed") continue;  // stays kTentative
     double distance = 0.0;
-    if (const auto g = bestWall(detected[k].face, ground_truth, reference, rules, &distance)) {
+    if (const auto best = bestWall(detected[k].face, ground_truth, reference, rules, &distance)) {
       outcome.detection = DetectionStatus::kDuplicate;
-      outcome.ground_truth = g;
-      if (distance < representative_distance[*g]) {
-        representative_distance[*g] = distance;
-        representative[*g] = k;
+      outcome.ground_truth = best->second;
+      wall_of[k] = best->first;
+      if (distance < representative_distance[best->first]) {
+        representative_distance[best->first] = distance;
+        representative[best->first] = k;
       }
     } else if (const auto other = bestWall(detected[k].face, ground_truth, other_walls, rules, nullptr)) {
       outcome.detection = DetectionStatus::kIgnored;
-      outcome.ground_truth = other;
+      outcome.ground_truth = other->second;
     } else {
       outcome.detection = DetectionStatus::kFalsePositive;
-      outcome.ground_truth = bestWall(detected[k].face, ground_truth, columns, rules, nullptr);
+      if (const auto column = bestWall(detected[k].face, ground_truth, column_faces, rules, nullptr)) {
+        outcome.ground_truth = column->second;
+      }
       ++result.detection.fp;
     }
   }
-  for (std::size_t g : reference) {
-    if (!representative[g]) {
+  for (std::size_t w = 0; w < reference.size(); ++w) {
+    if (!representative[w]) {
       ++result.detection.fn;
       continue;
     }
-    DetectionOutcome& outcome = result.detections[*representative[g]];
-    outcome.detection = DetectionStatus::kTruePositive;
+    result.detections[*representative[w]].detection = DetectionStatus::kTruePositive;
     ++result.detection.tp;
   }
 
   for (std::size_t k = 0; k < detected.size(); ++k) {
     DetectionOutcome& outcome = result.detections[k];
     if (outcome.detection == DetectionStatus::kTruePositive) {
-      outcome.match = judgeMatch(detected[k], ground_truth[*outcome.ground_truth].plan_face, rules);
+      std::vector<WallFace> plan_faces;
+      for (std::size_t f : reference[*wall_of[k]]) {
+        if (ground_truth[f].plan_face) plan_faces.push_back(*ground_truth[f].plan_face);
+      }
+      outcome.match = judgeMatch(detected[k], plan_faces, rules);
     } else if (outcome.detection == DetectionStatus::kFalsePositive) {
-      outcome.match = judgeMatch(detected[k], std::nullopt, rules);
+      outcome.match = judgeMatch(detected[k], {}, rules);
     } else {
       continue;
     }

@@ -1,11 +1,15 @@
 #pragma once
 // Wall detection and wall-to-plan matching against the as-built walls (walls_gt.json), by the paper's
 // protocol (docs/evaluation.md):
+//  - walls: the ground truth lists faces, split wherever the plan's outline has a vertex (a wall with
+//    pilasters is five faces); the paper counts walls. Non-column faces that face the same way, lie on
+//    one line (within 0.25 m) and follow each other with gaps of at most 0.5 m (less than a door) form
+//    one wall. `group_collinear_faces: false` scores every face on its own;
 //  - reference set: ground-truth walls that are visible, not columns, and supported by the run's map
-//    (at least 20 map points within 0.1 m, horizontally, of the wall segment);
+//    (at least 20 map points within 0.1 m, horizontally, of the wall's faces);
 //  - detections: the run's confirmed walls (tentative ones are not detections);
 //  - a detection lies on a ground-truth wall when their lines are within 10 degrees, its mean distance to
-//    the wall's line is within 0.3 m, and at least 50 % of it projects onto the wall;
+//    the line of a face of the wall is within 0.3 m, and at least 50 % of it projects onto such faces;
 //  - detection TP: it lies on a reference wall; the best-fitting detection of each wall counts, the
 //    others of that wall are duplicates (neither TP nor FP). FP: it lies on no ground-truth wall, or only
 //    on columns. A detection on a ground-truth wall outside the reference set (not visible or not
@@ -33,6 +37,10 @@ struct WallRules {
   double face_max_angle_deg = 5.0;
   double face_max_distance_m = 0.05;
   double face_min_overlap_fraction = 0.5;
+  // Faces of one wall (see above).
+  bool group_collinear_faces = true;
+  double group_max_offset_m = 0.25;  // a pilaster's front face and the wall between them
+  double group_max_gap_m = 0.5;      // a door (0.8 m and more) separates two walls
 };
 
 struct Counts {
@@ -51,16 +59,17 @@ enum class MatchStatus { kNotJudged, kCorrect, kWrong, kMissed, kRightlyUnmatche
 struct DetectionOutcome {
   DetectionStatus detection = DetectionStatus::kTentative;
   MatchStatus match = MatchStatus::kNotJudged;
-  std::optional<std::size_t> ground_truth;  // index of the ground-truth wall it lies on
+  std::optional<std::size_t> ground_truth;  // index of the ground-truth face it lies on (closest of its wall)
 };
 
 struct WallEvaluation {
-  std::size_t ground_truth_walls = 0;
-  std::size_t reference_walls = 0;
+  std::size_t ground_truth_walls = 0;  // faces in walls_gt.json
+  std::size_t reference_walls = 0;     // walls (groups of faces) in the reference set
+  std::size_t reference_faces = 0;     // their faces
   bool map_support_checked = false;  // false when the run has no map: visible walls are then all kept
   Counts detection;
   Counts matching;
-  std::vector<bool> in_reference;            // per ground-truth wall
+  std::vector<bool> in_reference;            // per ground-truth face: its wall is in the reference set
   std::vector<DetectionOutcome> detections;  // per detected wall, in file order
 };
 

@@ -12,17 +12,9 @@ import argparse
 import json
 import os
 import pathlib
-import subprocess
 import sys
 
-import yaml
-
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-
-
-def run(command):
-    print("+", " ".join(command), flush=True)
-    subprocess.run(command, check=True)
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
 
 
 def load_average():
@@ -33,7 +25,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--suite", default=str(ROOT / "benchmarks/suites/vio_replays.yaml"))
     parser.add_argument("--build", default=str(ROOT / "build"))
-    parser.add_argument("--cache", default=os.path.expanduser("~/.cache/mvp-slam/vio"))
+    parser.add_argument("--cache", default=DEFAULT_CACHE)
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/vio_replays"))
     parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
     parser.add_argument("--reuse-runs", action="store_true",
@@ -41,10 +33,7 @@ def main():
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
-    suite = yaml.safe_load(suite_path.read_text())
-    scenarios = suite["scenarios"]
-    if args.scenarios:
-        scenarios = [s for s in scenarios if s in args.scenarios.split(",")]
+    suite, scenarios = load_suite(suite_path, args.scenarios)
     configs = [(suite_path.parent / c).resolve() for c in suite["configs"]]
     binary = str(pathlib.Path(args.build) / "bin" / "mvp_slam")
     cache = pathlib.Path(args.cache)
@@ -52,15 +41,13 @@ def main():
 
     rows = []
     for scenario in scenarios:
-        dataset = cache / scenario
-        if not (dataset / "groundtruth.tum").exists():
-            run([binary, "simulate", "--scenario", scenario, "--out", str(dataset)])
+        data = dataset(binary, cache, scenario)
         for config in configs:
             run_dir = cache / "runs" / f"{scenario}__{config.stem}"
             load_before = load_average()
             if not (args.reuse_runs and (run_dir / "report.json").exists()):
-                run([binary, "run", "--config", str(config), "--dataset", str(dataset), "--out", str(run_dir), "--no-progress"])
-                run([binary, "eval", "--dataset", str(dataset), "--run", str(run_dir), "--out", str(run_dir / "report.json")])
+                run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress"])
+                run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])
             report = json.loads((run_dir / "report.json").read_text())
             run_json = json.loads((run_dir / "run.json").read_text())
             slam = run_json["modules"].get("slam", {})

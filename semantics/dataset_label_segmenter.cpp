@@ -12,14 +12,21 @@ namespace {
 
 class DatasetLabelSegmenter final : public Segmenter {
  public:
-  void configure(const ConfigNode& node, const SegmenterContext& context) override {
-    root_ = context.dataset_dir;
+  void configure(const ConfigNode& node, const SegmenterContext& /*context*/) override {
+    config_source_ = node.source();
+    config_path_ = node.path();
+  }
+
+  void open(const std::string& dataset_dir) override {
+    root_ = dataset_dir;
     if (root_.empty() || !std::filesystem::is_directory(root_)) {
-      throw Error(node.source(), node.path(), "dataset_labels needs a dataset folder, got '" + root_ + "'");
+      throw Error(config_source_, config_path_, "dataset_labels needs a dataset folder, got '" + root_ + "'");
     }
     // The ASL layout may be nested one level (dir/mav0).
     if (std::filesystem::is_directory(root_ + "/mav0")) root_ += "/mav0";
   }
+
+  bool needsImages() const override { return false; }
 
   cv::Mat segment(std::size_t camera, std::int64_t stamp_ns, const cv::Mat& image) override {
     const std::string path = root_ + "/cam" + std::to_string(camera) + "/labels/" + std::to_string(stamp_ns) + ".png";
@@ -35,6 +42,7 @@ class DatasetLabelSegmenter final : public Segmenter {
   }
 
  private:
+  std::string config_source_, config_path_;
   std::string root_;
 };
 

@@ -9,7 +9,7 @@ SemanticClass Segmenter::classAt(const cv::Mat& labels, int u, int v) const {
   return classes_.classOf(labels.at<std::uint16_t>(v, u));
 }
 
-std::unique_ptr<Segmenter> makeSegmenter(const ConfigNode& node, const SegmenterContext& context) {
+std::unique_ptr<Segmenter> makeUnopenedSegmenter(const ConfigNode& node, const SegmenterContext& context) {
   const std::string type = node.get<std::string>("type");
   if (!Registry<Segmenter>::instance().contains(type)) {
     node.fail("type", "unknown segmenter '" + type + "'; known: dataset_labels, onnx");
@@ -24,6 +24,12 @@ std::unique_ptr<Segmenter> makeSegmenter(const ConfigNode& node, const Segmenter
     }
   }
   segmenter->configure(node, context);
+  return segmenter;
+}
+
+std::unique_ptr<Segmenter> makeSegmenter(const ConfigNode& node, const SegmenterContext& context) {
+  std::unique_ptr<Segmenter> segmenter = makeUnopenedSegmenter(node, context);
+  segmenter->open(context.dataset_dir);
   return segmenter;
 }
 

@@ -93,6 +93,7 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
   p.contiguity_check = node.get<bool>("contiguity_check", p.contiguity_check);
   p.min_sample_separation_m = node.getInRange<double>("min_sample_separation_m", p.min_sample_separation_m, 0.0, 100.0);
   p.max_walls = node.getInRange<int>("max_walls", p.max_walls, 0, 10000);
+  p.max_rejections = node.getInRange<int>("max_rejections", p.max_rejections, 0, 10000);
   p.seed = node.get<std::uint64_t>("seed", p.seed);
   return p;
 }
@@ -104,7 +105,14 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
   std::mt19937_64 rng(params.seed);
   const double t2 = params.inlier_threshold_m * params.inlier_threshold_m;
   std::vector<FittedWall> walls;
-  while (static_cast<int>(walls.size()) < params.max_walls &&
+  const auto setAside = [&](const std::vector<std::size_t>& indices) {
+    std::vector<char> used(points.size(), 0);
+    for (std::size_t i : indices) used[i] = 1;
+    remaining.erase(std::remove_if(remaining.begin(), remaining.end(), [&](std::size_t i) { return used[i]; }),
+                    remaining.end());
+  };
+  int rejections = 0;
+  while (static_cast<int>(walls.size()) < params.max_walls && rejections <= params.max_rejections &&
          remaining.size() >= static_cast<std::size_t>(std::max(params.min_inliers, 2))) {
     std::uniform_int_distribution<std::size_t> pick(0, remaining.size() - 1);
     double best_cost = std::numeric_limits<double>::infinity();
@@ -128,13 +136,17 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
     inliers = inliersOf(refined, points, remaining, params.inlier_threshold_m);
     std::vector<std::size_t> run =
         params.contiguity_check ? largestContiguousRun(refined, points, inliers, params.max_gap_m) : inliers;
-    if (run.size() < static_cast<std::size_t>(params.min_inliers) || run.size() < 2) break;
+    if (run.size() < 2) {
+      setAside(inliers);
+      ++rejections;
+      continue;
+    }
     FittedWall wall = describe(fitLine(points, run), points, run, viewpoint);
-    if ((wall.p1 - wall.p0).norm() < params.min_length_m) break;
-    std::vector<char> used(points.size(), 0);
-    for (std::size_t i : wall.inliers) used[i] = 1;
-    remaining.erase(std::remove_if(remaining.begin(), remaining.end(), [&](std::size_t i) { return used[i]; }),
-                    remaining.end());
+    setAside(wall.inliers);
+    if (run.size() < static_cast<std::size_t>(params.min_inliers) || (wall.p1 - wall.p0).norm() < params.min_length_m) {
+      ++rejections;
+      continue;
+    }
     walls.push_back(std::move(wall));
   }
   return walls;

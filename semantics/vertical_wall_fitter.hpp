@@ -4,7 +4,8 @@
 // MSAC scoring finds the best plane, which is accepted only as one contiguous wall segment: its inliers
 // are split where they leave a gap along the wall, the largest run is the wall (refitted by least
 // squares), and only its points are removed before the next search, so two collinear walls separated by
-// a door or a gap come out as two walls.
+// a door or a gap come out as two walls. A best plane whose segment fails (a line through scattered
+// clutter) does not end the search: its points are set aside and the search goes on.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -23,6 +24,9 @@ struct WallFitParams {
   bool contiguity_check = true;      // off: all inliers form the wall, whatever their gaps
   double min_sample_separation_m = 0.3;  // two-point samples closer than this define no direction
   int max_walls = 12;
+  // Best hypotheses whose segment fails the tests (too few points, too short) before the search gives
+  // up; each failure removes that segment's points, so the next search sees the walls beside it.
+  int max_rejections = 10;
   std::uint64_t seed = 1;
 
   static WallFitParams fromConfig(const ConfigNode& node);

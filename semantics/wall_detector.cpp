@@ -7,6 +7,7 @@ WallDetectorParams WallDetectorParams::fromConfig(const ConfigNode& node) {
   p.labels = PointLabelerParams::fromConfig(node.child("labels", true));
   p.fit = WallFitParams::fromConfig(node.child("fit", true));
   p.track = WallTrackParams::fromConfig(node.child("track", true));
+  p.occlusion = WallOcclusionParams::fromConfig(node.child("occlusion", true));
   p.local_radius_m = node.getInRange<double>("local_radius_m", p.local_radius_m, 0.1, 1000.0);
   return p;
 }
@@ -24,7 +25,8 @@ bool WallDetector::isWallPoint(std::uint64_t point) const {
 
 std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3& T_world_body,
                                                const Eigen::Vector3d& camera_w,
-                                               const std::vector<MapPointPosition>& local_points) {
+                                               const std::vector<MapPointPosition>& local_points,
+                                               const std::vector<SightLine>& sight_lines) {
   std::vector<Eigen::Vector3d> wall_points;
   for (const MapPointPosition& p : local_points) {
     if ((p.position_w - camera_w).head<2>().norm() > params_.local_radius_m) continue;
@@ -33,6 +35,7 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
   WallFitParams fit = params_.fit;
   fit.seed = params_.fit.seed + keyframe;  // deterministic per keyframe, not the same draws every time
   std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit);
+  seen_through_ += std::erase_if(walls, [&](const FittedWall& w) { return isSeenThrough(w, sight_lines, params_.occlusion); });
   tracker_.update(keyframe, T_world_body, walls);
   return walls;
 }

@@ -10,6 +10,7 @@
 #include "core/config/config.hpp"
 #include "semantics/point_labeler.hpp"
 #include "semantics/vertical_wall_fitter.hpp"
+#include "semantics/wall_occlusion.hpp"
 #include "semantics/wall_tracker.hpp"
 
 namespace mvp {
@@ -18,9 +19,10 @@ struct WallDetectorParams {
   PointLabelerParams labels;
   WallFitParams fit;
   WallTrackParams track;
+  WallOcclusionParams occlusion;
   double local_radius_m = 10.0;  // wall points farther than this (horizontally) from the keyframe are not fitted
 
-  // Children `labels`, `fit`, `track` and the key local_radius_m, all optional.
+  // Children `labels`, `fit`, `track`, `occlusion` and the key local_radius_m, all optional.
   static WallDetectorParams fromConfig(const ConfigNode& node);
 };
 
@@ -45,9 +47,12 @@ class WallDetector {
 
   void observe(const std::vector<LabelledObservation>& observations);
   // Fits the wall points among `local_points` (current positions, e.g. after local BA) at keyframe
-  // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`. Returns the fits.
+  // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`; fits the
+  // keyframe's own `sight_lines` see through are dropped (occlusion). Returns the fits kept.
   std::vector<FittedWall> keyframe(std::uint64_t keyframe, const SE3& T_world_body, const Eigen::Vector3d& camera_w,
-                                   const std::vector<MapPointPosition>& local_points);
+                                   const std::vector<MapPointPosition>& local_points,
+                                   const std::vector<SightLine>& sight_lines = {});
+  std::size_t fitsSeenThrough() const { return seen_through_; }
 
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
@@ -57,6 +62,7 @@ class WallDetector {
   PointLabeler labeler_;
   WallTracker tracker_;
   std::unordered_map<std::uint64_t, PointLabelState> labels_;
+  std::size_t seen_through_ = 0;
 };
 
 }  // namespace mvp

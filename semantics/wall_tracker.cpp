@@ -127,4 +127,22 @@ std::vector<const TrackedWall*> WallTracker::confirmed() const {
   return out;
 }
 
+TrackedWall movedBy(const TrackedWall& wall, const SE3& delta) {
+  TrackedWall moved = wall;
+  const auto move = [&](const Eigen::Vector2d& p) { return Eigen::Vector3d(delta * Eigen::Vector3d(p.x(), p.y(), 0.0)); };
+  const Eigen::Vector3d p0 = move(wall.p0), p1 = move(wall.p1);
+  moved.plane = VerticalPlane::throughPoint(delta.rotation() * wall.plane.normal(), 0.5 * (p0 + p1));
+  const Eigen::Vector2d n = horizontalNormal(moved.plane);
+  const Eigen::Vector2d along(-n.y(), n.x());
+  const Eigen::Vector2d foot = moved.plane.distance * n;
+  moved.p0 = foot + along.dot(p0.head<2>()) * along;
+  moved.p1 = foot + along.dot(p1.head<2>()) * along;
+  return moved;
+}
+
+const WallMeasurement& bestMeasurement(const TrackedWall& wall) {
+  return *std::max_element(wall.measurements.begin(), wall.measurements.end(),
+                           [](const WallMeasurement& a, const WallMeasurement& b) { return a.inliers < b.inliers; });
+}
+
 }  // namespace mvp

@@ -71,4 +71,10 @@ class WallTracker {
 
 const char* toString(WallState state);
 
+// The wall carried rigidly by `delta` (world to world, e.g. how its keyframe moved between the fit and
+// the end of the run), kept vertical: the plane and extent move, the keyframe-frame measurements stay.
+TrackedWall movedBy(const TrackedWall& wall, const SE3& delta);
+// The measurement with the most inliers (the fit the wall's plane comes from); the wall must have one.
+const WallMeasurement& bestMeasurement(const TrackedWall& wall);
+
 }  // namespace mvp

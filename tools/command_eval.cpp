@@ -28,6 +28,7 @@ Command addEvalCommand(CLI::App& app) {
   command->add_option("--run", request.run_dir, "run folder (trajectory.tum, walls.json, map.ply)");
   command->add_option("--gt", request.reference_path, "reference TUM file (instead of the dataset's groundtruth.tum)");
   command->add_option("--est", request.estimate_path, "estimated TUM file (instead of the run's trajectory.tum)");
+  command->add_option("--walls", request.walls_path, "detected walls JSON (instead of the run's walls.json)");
   command->add_option("--est-frame", arguments->estimate_frame, "body of the estimate: cam0 (default) or imu")
       ->check(CLI::IsMember({"cam0", "imu"}));
   command->add_option("--calib", request.calibration_path,

@@ -71,6 +71,7 @@ void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& imag
   const std::size_t index = frames_.size();
   frames_.push_back({t, std::nullopt, SE3(), false});
   ++counters_.frames;
+  map_view_.reset();
   const auto started = std::chrono::steady_clock::now();
   RigFrame frame = extract(t, images);
   const auto extracted = std::chrono::steady_clock::now();
@@ -279,6 +280,7 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   }
   before_last_tracked_ = last_tracked_;
   last_tracked_ = std::make_pair(frame.t, tracked.T_world_imu);
+  recordMapView(map, frame, tracked);
   if (!needKeyFrame(frame.t, tracked.inliers)) return;
   KeyFrameId keyframe;
   {
@@ -293,6 +295,40 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   const SE3 correction = map.keyFrame(keyframe).T_world_imu * before_mapping.inverse();
   last_tracked_->second = map.keyFrame(keyframe).T_world_imu;
   if (before_last_tracked_) before_last_tracked_->second = correction * before_last_tracked_->second;
+  recordKeyFrameView(map, keyframe);
+}
+
+void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
+  auto view = std::make_shared<MapViewMessage>();
+  view->t = frame.t;
+  view->map = map.id();
+  view->inertial = inertial_initialized_;
+  view->T_world_imu = tracked.T_world_imu;
+  const std::shared_lock lock(map.mutex());
+  for (std::size_t c = 0; c < tracked.points.size(); ++c) {
+    for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
+      const auto& id = tracked.points[c][k];
+      if (!id || !map.hasMapPoint(*id)) continue;
+      const MapPoint& point = map.mapPoint(*id);
+      const cv::Point2f& pixel = frame.cameras[c].keypoints[k].pt;
+      view->observations.push_back({*id, static_cast<int>(c), Eigen::Vector2d(pixel.x, pixel.y), point.position, point.normal});
+    }
+  }
+  map_view_ = std::move(view);
+}
+
+void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe) {
+  // Local mapping may have started a new map (the IMU initialization failing for good) or the frame
+  // may have been made a keyframe while lost: no tracked view to extend then.
+  if (!map_view_ || map_view_->map != atlas_.activeMap().id()) return;
+  const std::shared_lock lock(map.mutex());
+  if (!map.hasKeyFrame(keyframe)) return;
+  map_view_->keyframe = keyframe;
+  map_view_->inertial = inertial_initialized_;
+  map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
+  for (const MapPointId id : localPoints(map)) {
+    if (map.hasMapPoint(id)) map_view_->local_points.push_back({id, map.mapPoint(id).position});
+  }
 }
 
 bool VisualInertialSlam::needKeyFrame(double t, std::size_t inliers) const {

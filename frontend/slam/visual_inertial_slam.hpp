@@ -21,12 +21,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include "core/config/config.hpp"
+#include "core/pipeline/messages.hpp"
 #include "core/rig.hpp"
 #include "frontend/features/orb_extractor.hpp"
 #include "frontend/inertial/inertial_initializer.hpp"
@@ -114,6 +116,10 @@ class VisualInertialSlam {
   bool inertialInitialized() const { return inertial_initialized_; }
   double inertialInitTime() const { return inertial_init_time_; }
   const Map& map() const { return atlas_.activeMap(); }
+  // What the last processFrame's frame did to the map, once: its matched points when it was tracked and
+  // the local map when it became a keyframe. Nothing for frames not tracked.
+  // The message's stamps_ns are left to the caller.
+  std::shared_ptr<MapViewMessage> takeMapView() { return std::exchange(map_view_, nullptr); }
   nlohmann::json statistics() const;
 
  private:
@@ -135,6 +141,8 @@ class VisualInertialSlam {
   bool needKeyFrame(double t, std::size_t inliers) const;
   KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void localMapping(Map& map, KeyFrameId keyframe);
+  void recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
+  void recordKeyFrameView(const Map& map, KeyFrameId keyframe);
   void cullPoints(Map& map, KeyFrameId keyframe);
   std::vector<KeyFrameId> keyFrameChain(const Map& map, std::size_t max_length) const;
   void tryInertialInitialization(Map& map);
@@ -160,6 +168,7 @@ class VisualInertialSlam {
   bool inertial_initialized_ = false;
   double inertial_init_time_ = 0.0;
   std::size_t refinements_done_ = 0;
+  std::shared_ptr<MapViewMessage> map_view_;
 
   struct Counters {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;

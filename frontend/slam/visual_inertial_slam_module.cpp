@@ -37,7 +37,9 @@ class VisualInertialSlamModule : public Module {
   }
 
   std::vector<PortSpec> inputs() const override { return {port<ImuMessage>("imu"), port<ImageMessage>("image")}; }
-  std::vector<PortSpec> outputs() const override { return {port<PoseMessage>("pose")}; }
+  std::vector<PortSpec> outputs() const override {
+    return {port<PoseMessage>("pose"), port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses")};
+  }
 
   void start(const RunContext& context) override {
     if (!context.rig || context.rig->cameras.empty()) throw Error(name(), "", "visual_inertial_slam: the rig has no camera");
@@ -53,19 +55,20 @@ class VisualInertialSlamModule : public Module {
     output_dir_ = context.output_dir;
   }
 
-  void process(const std::string& topic, const MessagePtr& message, Emitter& /*out*/) override {
+  void process(const std::string& topic, const MessagePtr& message, Emitter& out) override {
     if (topic == "imu") {
       slam_->addImu(static_cast<const ImuMessage&>(*message).sample);
     } else {
       addImage(static_cast<const ImageMessage&>(*message));
     }
-    processReadyFrames(false);
+    processReadyFrames(false, out);
   }
 
   void finish(Emitter& out) override {
-    processReadyFrames(true);
+    processReadyFrames(true, out);
     dropped_ += pending_.size();
     emitTrajectory(out);
+    emitKeyFramePoses(out);
     if (write_map_) writeMap();
   }
 
@@ -92,6 +95,7 @@ class VisualInertialSlamModule : public Module {
   struct PendingFrame {
     double t_cam;
     std::vector<cv::Mat> images;
+    std::vector<std::int64_t> stamps_ns;
     std::size_t arrived = 0;
   };
 
@@ -101,6 +105,7 @@ class VisualInertialSlamModule : public Module {
     for (auto& [key, frame] : pending_) {
       if (std::abs(frame.t_cam - image.t) <= frame_tolerance_s_) {
         frame.images[static_cast<std::size_t>(image.camera)] = image.image;
+        frame.stamps_ns[static_cast<std::size_t>(image.camera)] = image.t_ns;
         ++frame.arrived;
         return;
       }
@@ -109,12 +114,13 @@ class VisualInertialSlamModule : public Module {
       ++dropped_;  // older than a frame already processed
       return;
     }
-    PendingFrame frame{image.t, std::vector<cv::Mat>(rig_->cameras.size()), 1};
+    PendingFrame frame{image.t, std::vector<cv::Mat>(rig_->cameras.size()), std::vector<std::int64_t>(rig_->cameras.size(), -1), 1};
     frame.images[static_cast<std::size_t>(image.camera)] = image.image;
+    frame.stamps_ns[static_cast<std::size_t>(image.camera)] = image.t_ns;
     pending_.emplace(image.t, std::move(frame));
   }
 
-  void processReadyFrames(bool at_end) {
+  void processReadyFrames(bool at_end, Emitter& out) {
     while (!pending_.empty()) {
       auto it = pending_.begin();
       const bool complete = it->second.arrived >= used_.size() || pending_.size() > 1 || at_end;
@@ -127,6 +133,10 @@ class VisualInertialSlamModule : public Module {
       if (due) {
         slam_->processFrame(t_imu, it->second.images);
         tracked_index_.push_back(index);
+        if (std::shared_ptr<MapViewMessage> view = slam_->takeMapView()) {
+          view->stamps_ns = it->second.stamps_ns;
+          out.emit("map_view", view);
+        }
       }
       pending_.erase(it);
     }
@@ -187,6 +197,16 @@ class VisualInertialSlamModule : public Module {
         (*poses)[i] = SE3(q.toRotationMatrix(), p);
       }
     }
+  }
+
+  // The final map's keyframes in the trajectory's frame, for modules that followed the map (walls).
+  void emitKeyFramePoses(Emitter& out) const {
+    auto poses = std::make_shared<KeyFramePosesMessage>();
+    const Map& map = slam_->map();
+    poses->map = map.id();
+    for (const auto& [id, kf] : map.keyFrames()) poses->T_world_imu.emplace_back(id, applyCorrection(correction_, kf.T_world_imu));
+    if (!times_.empty()) poses->t = times_.back() + time_shift_s_;
+    out.emit("keyframe_poses", poses);
   }
 
   void writeMap() const {

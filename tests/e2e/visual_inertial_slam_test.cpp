@@ -1,6 +1,6 @@
 // End to end: the visual-inertial SLAM (configs/vio.yaml) on a short sequence of the demo site, rendered
 // once per test program, and on degraded copies of it (black frames, a camera missing, an IMU gap), plus
-// a start standing still for 10 s.
+// a start standing still for 10 s; and the SLAM with the wall module (configs/walls.yaml) on it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -44,9 +44,10 @@ const std::string& shortSequence() {
   return dataset;
 }
 
-nlohmann::json runVio(const std::string& dataset, const std::string& out, std::vector<std::string> overrides = {}) {
+nlohmann::json runVio(const std::string& dataset, const std::string& out, std::vector<std::string> overrides = {},
+                      const std::string& config = "vio.yaml") {
   RunOptions run;
-  run.config_path = kConfigs + "/vio.yaml";
+  run.config_path = kConfigs + "/" + config;
   run.dataset_dir = dataset;
   run.output_dir = out;
   run.show_progress = false;
@@ -176,6 +177,22 @@ TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
   const eval::TrajectoryEvaluation e = evaluate(dataset, run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_2d.rmse, 0.5);
+}
+
+TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
+  const std::string run = test::scratchDir() + "/run";
+  const nlohmann::json report = runVio(shortSequence(), run, {}, "walls.yaml");
+  const nlohmann::json& walls = report["modules"]["walls"];
+  EXPECT_GT(walls["keyframes_fitted"].get<std::size_t>(), 10u);
+  EXPECT_EQ(walls["label_images_missing"].get<std::size_t>(), 0u);
+  eval::EvaluationRequest request;
+  request.dataset_dir = shortSequence();
+  request.run_dir = run;
+  const eval::RunEvaluation e = eval::evaluateRun(request);
+  ASSERT_TRUE(e.walls.has_value());
+  const eval::WallEvaluation& w = *e.walls;
+  EXPECT_GE(w.detection.tp, 3u) << report.dump(1);
+  EXPECT_GE(w.detection.precision(), 0.9) << report.dump(1);
 }
 
 }  // namespace

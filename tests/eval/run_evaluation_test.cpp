@@ -91,6 +91,29 @@ TEST(RunEvaluation, WallsAreScoredWhenTheDatasetHasWallsGt) {
   EXPECT_DOUBLE_EQ(supported["wall_detection"]["recall"].get<double>(), 1.0);
 }
 
+TEST(RunEvaluation, AnotherWallsFileReplacesTheRunsOwn) {
+  const Folders folders = makeFolders();
+  const WallFace a = test::face({0, 0}, {6, 0}, {0, 1});
+  const WallFace b = test::face({0, 2}, {0, 8}, {1, 0});
+  test::writeWalls(folders.dataset + "/walls_gt.json", {test::groundTruthWall(a), test::groundTruthWall(b)}, true);
+  test::writeWalls(folders.run + "/walls.json", {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a)},
+                   false);
+  const std::string variant = folders.run + "/walls_variant.json";
+  test::writeWalls(variant,
+                   {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a),
+                    test::detectedWall(test::face({0.1, 2.5}, {0.1, 7}, {1, 0}), b)},
+                   false);
+  EvaluationRequest request;
+  request.dataset_dir = folders.dataset;
+  request.run_dir = folders.run;
+  request.walls_path = variant;
+  const nlohmann::json report = reportJson(evaluateRun(request));
+  EXPECT_EQ(report["wall_detection"]["tp"], 2);
+  EXPECT_EQ(report["inputs"]["walls"], variant);
+  request.walls_path = folders.run + "/no_such_walls.json";
+  EXPECT_THROW(evaluateRun(request), Error);
+}
+
 TEST(RunEvaluation, ImuEstimateIsConvertedThroughTheDatasetRig) {
   const Folders folders = makeFolders();
   // The ground truth as IMU poses: T_world_imu = T_world_cam0 * inv(T_imu_cam0).

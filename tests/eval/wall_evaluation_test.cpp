@@ -100,6 +100,40 @@ TEST(WallEvaluation, TheBestFittingDetectionRepresentsTheWall) {
   EXPECT_EQ(e.matching.fn, 0u);
 }
 
+TEST(WallEvaluation, CollinearFacesOfOneWallAreOneWall) {
+  // An exterior wall with pilasters, as the plan outline splits it: faces alternately at y = 0 and at the
+  // pilasters' fronts y = 0.2, touching along x. Then, 1 m on (a door), another wall on the same line;
+  // and the far face of the first wall, 0.4 m behind it, facing away.
+  const std::vector<Wall> ground_truth{groundTruthWall(face({0, 0}, {1.2, 0}, {0, 1})),
+                                       groundTruthWall(face({1.2, 0.2}, {2.0, 0.2}, {0, 1})),
+                                       groundTruthWall(face({2.0, 0}, {3.2, 0}, {0, 1})),
+                                       groundTruthWall(face({3.2, 0.2}, {4.0, 0.2}, {0, 1})),
+                                       groundTruthWall(face({4.0, 0}, {5.2, 0}, {0, 1})),
+                                       groundTruthWall(face({6.2, 0}, {9, 0}, {0, 1})),
+                                       groundTruthWall(face({0, -0.4}, {5.2, -0.4}, {0, -1}))};
+  std::vector<Eigen::Vector3d> map;
+  for (const Wall& w : ground_truth) {
+    const auto points = pointsOn(w.face, 25);
+    map.insert(map.end(), points.begin(), points.end());
+  }
+  // One detection along the whole pilastered wall: it lies on it, though on no single face by half.
+  const std::vector<Wall> detected{detectedWall(face({0.1, 0.08}, {5.1, 0.08}, {0, 1}), ground_truth[2].face)};
+  const WallEvaluation walls = evaluateWalls(ground_truth, detected, map, true);
+  EXPECT_EQ(walls.reference_walls, 3u);  // the pilastered wall, the one after the door, the far face
+  EXPECT_EQ(walls.reference_faces, 7u);
+  EXPECT_EQ(walls.detection.tp, 1u);
+  EXPECT_EQ(walls.detection.fp, 0u);
+  EXPECT_EQ(walls.detection.fn, 2u);
+  EXPECT_EQ(walls.matching.tp, 1u);  // its plan face is one of the wall's faces
+
+  WallRules per_face;
+  per_face.group_collinear_faces = false;
+  const WallEvaluation faces = evaluateWalls(ground_truth, detected, map, true, per_face);
+  EXPECT_EQ(faces.reference_walls, 7u);
+  EXPECT_EQ(faces.detection.tp, 0u);
+  EXPECT_EQ(faces.detection.fp, 1u);
+}
+
 TEST(WallEvaluation, LiesOnThresholds) {
   const WallFace wall = face({0, 0}, {10, 0}, {0, 1});
   const WallRules rules;

@@ -79,6 +79,21 @@ TEST(VerticalWallFitter, ScatteredPointsOnALineAreNoWall) {
   EXPECT_TRUE(fitVerticalWalls({}, {0, 3, 1.3}, WallFitParams{}).empty());
 }
 
+TEST(VerticalWallFitter, AFailedBestPlaneDoesNotEndTheSearch) {
+  // A dense, 0.5 m short patch of collinear points (a door frame's edge) holds more inliers than the
+  // real wall beside it, so its plane is the best one; too short to be a wall, it must not hide the wall.
+  std::mt19937 rng(9);
+  std::vector<Eigen::Vector3d> points;
+  addWall({6, 1}, {6, 1.5}, 60, 0.005, rng, &points);
+  addWall({0, 4}, {5, 4}, 40, 0.01, rng, &points);
+  const auto walls = fitVerticalWalls(points, {3, 2, 1.3}, WallFitParams{});
+  ASSERT_EQ(walls.size(), 1u);
+  EXPECT_NE(wallNear(walls, -M_PI / 2, -4.0), nullptr);  // y = 4, facing the viewpoint (-y)
+  WallFitParams give_up_at_once;
+  give_up_at_once.max_rejections = 0;
+  EXPECT_TRUE(fitVerticalWalls(points, {3, 2, 1.3}, give_up_at_once).empty());
+}
+
 TEST(VerticalWallFitter, SameSeedSameWalls) {
   std::mt19937 rng(6);
   std::vector<Eigen::Vector3d> points;

@@ -77,5 +77,24 @@ TEST(WallTracker, MergesWallsThatGrowIntoEachOther) {
   EXPECT_EQ(wall.measurements.size(), 2u);  // keyframes 1 and 2, each once
 }
 
+TEST(WallTracker, AWallMovesRigidlyAndStaysVertical) {
+  TrackedWall wall;
+  wall.plane = {M_PI / 2, 0.0};  // y = 0, facing +y
+  wall.p0 = {0, 0};
+  wall.p1 = {4, 0};
+  wall.measurements = {{3, Eigen::Vector3d::UnitY(), 0.0, 10}, {5, Eigen::Vector3d::UnitY(), 0.0, 40}};
+  // A quarter turn about z, a shift, and a small tilt the result must not inherit.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const TrackedWall moved = movedBy(wall, SE3(R, Eigen::Vector3d(1, 0, 0.5)));
+  EXPECT_NEAR(moved.plane.normal().x(), -1.0, 1e-4);
+  EXPECT_NEAR(moved.plane.normal().z(), 0.0, 1e-12);
+  EXPECT_NEAR(moved.plane.signedDistance({1, 0, 0}), 0.0, 1e-9);
+  EXPECT_NEAR((moved.p0 - Eigen::Vector2d(1, 0)).norm(), 0.0, 1e-3);
+  EXPECT_NEAR((moved.p1 - Eigen::Vector2d(1, 4)).norm(), 0.0, 1e-3);
+  EXPECT_NEAR(moved.plane.signedDistance({moved.p1.x(), moved.p1.y(), 0}), 0.0, 1e-9);
+  EXPECT_EQ(moved.measurements.size(), 2u);  // measurements are in their keyframes' frames: unchanged
+  EXPECT_EQ(bestMeasurement(moved).keyframe, 5u);
+}
+
 }  // namespace
 }  // namespace mvp

@@ -1,0 +1,55 @@
+# The wall detection ablation in one run: the shipped wall module (walls.json) and one variant per
+# module below, each writing its own file, all following the same SLAM map, so the variants differ only in
+# what they switch off. Score each with `mvp_slam eval --walls RUN/walls_<variant>.json`;
+# scripts/walls_benchmark.py runs and pools them over the suite.
+description: visual-inertial SLAM with the wall module and its ablation variants side by side
+base: ../walls.yaml
+modules:
+  - name: walls_no_hysteresis   # the last label decides (no saturating counter)
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_hysteresis.json
+      labels: {hysteresis: false}
+  - name: walls_no_gravity_filter   # wall labels kept on points seen from above or below
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_gravity_filter.json
+      labels: {gravity_filter: false}
+  - name: walls_no_depth_band   # labels used at any depth
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_depth_band.json
+      labels: {depth_band: false}
+  - name: walls_no_withholding   # new points are wall points from their first wall label
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_withholding.json
+      labels: {withholding: false}
+  - name: walls_no_filters   # all four label filters off
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_filters.json
+      labels: {hysteresis: false, gravity_filter: false, depth_band: false, withholding: false}
+  - name: walls_no_contiguity   # every plane inlier is the wall, whatever its gaps
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_contiguity.json
+      fit: {contiguity_check: false}
+  - name: walls_no_occlusion   # fits the keyframe sees through are kept
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_no_occlusion.json
+      occlusion: {enabled: false}
+  - name: walls_label_7hz   # labels from every other tracked frame (7.5 Hz): half the label cost
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_label_7hz.json
+      label_rate_hz: 7.5

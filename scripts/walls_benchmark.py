@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""The wall detection benchmark: precision and recall of the shipped wall module on every scenario of a
+suite, pooled over them, with the module's share of the run time; then the ablation, every variant of
+configs/ablations/walls_filters.yaml scored on the same maps. Writes a JSON and a markdown table.
+
+  python3 scripts/walls_benchmark.py [--suite benchmarks/suites/walls_replays.yaml] [--build build]
+      [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/walls_replays] [--scenarios a,b] [--reuse-runs]
+"""
+import argparse
+import json
+import pathlib
+import sys
+
+import yaml
+
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
+
+
+def wall_scores(report):
+    d = report["wall_detection"]
+    return {"tp": d["tp"], "fp": d["fp"], "fn": d["fn"], "duplicates": d["duplicates"], "precision": d["precision"],
+            "recall": d["recall"], "reference_walls": d["reference_walls"]}
+
+
+def pooled(scores):
+    tp = sum(s["tp"] for s in scores)
+    fp = sum(s["fp"] for s in scores)
+    fn = sum(s["fn"] for s in scores)
+    return {"tp": tp, "fp": fp, "fn": fn, "precision": tp / (tp + fp) if tp + fp else 0.0,
+            "recall": tp / (tp + fn) if tp + fn else 0.0}
+
+
+def run_once(binary, config, data, run_dir, reuse):
+    if not (reuse and (run_dir / "run.json").exists()):
+        run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress"])
+    return json.loads((run_dir / "run.json").read_text())
+
+
+def evaluate(binary, data, run_dir, walls_file):
+    report_path = run_dir / f"report_{walls_file.stem}.json"
+    run([binary, "eval", "--dataset", data, "--run", run_dir, "--walls", run_dir / walls_file.name, "--out", report_path])
+    return json.loads(report_path.read_text())
+
+
+def variant_files(ablation_config):
+    """walls.json and each variant's file, by module name, as the ablation config lists them."""
+    modules = yaml.safe_load(ablation_config.read_text())["modules"]
+    return {"shipped": "walls.json", **{m["name"]: m["params"]["file"] for m in modules if m.get("type") == "wall_detection"}}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default=str(ROOT / "benchmarks/suites/walls_replays.yaml"))
+    parser.add_argument("--build", default=str(ROOT / "build"))
+    parser.add_argument("--cache", default=DEFAULT_CACHE)
+    parser.add_argument("--out", default=str(ROOT / "benchmarks/results/walls_replays"))
+    parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
+    parser.add_argument("--ablation", default="", help="ablation config (default: the suite's)")
+    parser.add_argument("--reuse-runs", action="store_true", help="keep run folders that already hold run.json")
+    args = parser.parse_args()
+
+    suite_path = pathlib.Path(args.suite).resolve()
+    suite, scenarios = load_suite(suite_path, args.scenarios)
+    config = (suite_path.parent / suite["config"]).resolve()
+    ablation = pathlib.Path(args.ablation).resolve() if args.ablation else (suite_path.parent / suite["ablation"]).resolve()
+    variants = variant_files(ablation)
+    binary = pathlib.Path(args.build) / "bin" / "mvp_slam"
+    cache = pathlib.Path(args.cache)
+
+    shipped, ablated = [], {name: [] for name in variants}
+    for scenario in scenarios:
+        data = dataset(binary, cache, scenario)
+        run_dir = cache / "runs" / f"{scenario}__walls"
+        run_json = run_once(binary, config, data, run_dir, args.reuse_runs)
+        report = evaluate(binary, data, run_dir, pathlib.Path("walls.json"))
+        walls = run_json["modules"]["walls"]
+        shipped.append({"scenario": scenario, **wall_scores(report), "ape_3d_mean_m": report["ape_3d"]["mean_m"],
+                        "wall_module_time_s": walls["time_s"], "run_time_s": run_json["wall_time_s"],
+                        "wall_module_share": walls["time_s"] / run_json["wall_time_s"],
+                        "realtime_factor": run_json["realtime_factor"], "keyframes_fitted": walls["keyframes_fitted"]})
+        ablation_dir = cache / "runs" / f"{scenario}__{ablation.stem}"
+        run_once(binary, ablation, data, ablation_dir, args.reuse_runs)
+        for name, file in variants.items():
+            ablated[name].append({"scenario": scenario, **wall_scores(evaluate(binary, data, ablation_dir, pathlib.Path(file)))})
+
+    result = {"suite": str(suite_path.relative_to(ROOT)), "shipped": shipped, "shipped_pooled": pooled(shipped),
+              "ablation": {name: {"runs": rows, "pooled": pooled(rows)} for name, rows in ablated.items()}}
+    out = pathlib.Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
+
+    lines = [f"Shipped `{config.relative_to(ROOT)}`, threaded:", "",
+             "| scenario | TP | FP | FN | dup. | precision | recall | wall module time / run time | APE 3D mean (m) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in shipped:
+        lines.append(f"| {r['scenario']} | {r['tp']} | {r['fp']} | {r['fn']} | {r['duplicates']} | {r['precision']:.3f} | "
+                     f"{r['recall']:.3f} | {r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
+                     f"{r['ape_3d_mean_m']:.3f} |")
+    p = result["shipped_pooled"]
+    lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | |", "",
+              f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios:", "",
+              "| variant | TP | FP | FN | precision | recall |", "|---|---:|---:|---:|---:|---:|"]
+    for name, entry in result["ablation"].items():
+        p = entry["pooled"]
+        lines.append(f"| {name} | {p['tp']} | {p['fp']} | {p['fn']} | {p['precision']:.3f} | {p['recall']:.3f} |")
+    out.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,219 @@
+// Pipeline module `wall_detection` (paper Sec. III-C): follows the SLAM's map through its `map_view`
+// messages. Every labelled frame, the map points the frame matched get the segmenter's label at their
+// pixel; every keyframe, the wall points of the local map are fitted and the walls tracked. Nothing is
+// done before the SLAM's world is gravity-aligned (its IMU initialized): vertical walls need gravity.
+// When the SLAM starts a new map, the walls of the old one (another frame) are given up.
+//
+// At the end, each wall is carried by how its best-supported keyframe moved between its fit and the
+// final estimate (keyframe_poses, already in the trajectory's frame, the plan's when anchored) and
+// written to `file` (walls.json) in the run folder.
+//
+// Keys: segmenter {type, classes, ...} (see segmenter.hpp), labels {..}, fit {..}, track {..},
+// local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "core/error.hpp"
+#include "core/pipeline/messages.hpp"
+#include "core/pipeline/module.hpp"
+#include "semantics/segmenter.hpp"
+#include "semantics/wall_detector.hpp"
+#include "semantics/walls_json.hpp"
+
+namespace mvp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+class WallDetectionModule : public Module {
+ public:
+  void configure(const ConfigNode& params) override {
+    const ConfigNode segmenter = params.child("segmenter");
+    segmenter_ = makeUnopenedSegmenter(segmenter, {"", std::filesystem::path(params.source()).parent_path().string()});
+    detector_params_ = WallDetectorParams::fromConfig(params);
+    file_ = params.get<std::string>("file", "walls.json");
+    if (file_.empty() || std::filesystem::path(file_).has_parent_path()) {
+      params.fail("file", "must be a file name in the run folder, got '" + file_ + "'");
+    }
+    label_rate_hz_ = params.getInRange<double>("label_rate_hz", 0.0, 0.0, 1000.0);
+  }
+
+  std::vector<PortSpec> inputs() const override {
+    std::vector<PortSpec> ports{port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses")};
+    if (segmenter_->needsImages()) ports.push_back(port<ImageMessage>("image"));
+    return ports;
+  }
+
+  void start(const RunContext& context) override {
+    if (!context.rig) throw Error(name(), "", "wall_detection needs the rig");
+    rig_ = context.rig;
+    segmenter_->open(context.dataset_dir);
+    output_path_ = (std::filesystem::path(context.output_dir) / file_).string();
+    detector_ = std::make_unique<WallDetector>(detector_params_);
+  }
+
+  void process(const std::string& topic, const MessagePtr& message, Emitter& /*out*/) override {
+    if (topic == "image") {
+      keepImage(static_cast<const ImageMessage&>(*message));
+    } else if (topic == "map_view") {
+      follow(static_cast<const MapViewMessage&>(*message));
+    } else {
+      final_poses_ = std::static_pointer_cast<const KeyFramePosesMessage>(message);
+    }
+  }
+
+  void finish(Emitter& /*out*/) override {
+    std::vector<TrackedWall> walls;
+    if (final_poses_ && map_ && final_poses_->map != *map_) {
+      walls_given_up_ += detector_->tracker().walls().size();  // the SLAM ended in a map the walls are not in
+    } else {
+      walls = finalWalls();
+    }
+    for (const TrackedWall& wall : walls) confirmed_ += wall.state == WallState::Confirmed;
+    writeWallsJson(output_path_, walls);
+    walls_written_ = walls.size();
+  }
+
+  nlohmann::json report() const override {
+    return {{"file", file_},
+            {"frames_labelled", frames_labelled_},
+            {"frames_before_gravity", frames_before_gravity_},
+            {"observations_labelled", observations_labelled_},
+            {"label_images_missing", label_images_missing_},
+            {"keyframes_fitted", keyframes_fitted_},
+            {"fits", fits_},
+            {"fits_seen_through", detector_ ? detector_->fitsSeenThrough() : 0},
+            {"local_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(local_points_) / keyframes_fitted_ : 0.0},
+            {"wall_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(wall_points_) / keyframes_fitted_ : 0.0},
+            {"walls_written", walls_written_},
+            {"walls_confirmed", confirmed_},
+            {"walls_given_up_with_their_map", walls_given_up_},
+            {"walls_not_carried", walls_not_carried_},
+            {"time_labels_s", time_labels_s_},
+            {"time_fitting_s", time_fitting_s_}};
+  }
+
+ private:
+  // A model segments pixels: the images wait here for the map_view of their frame, which comes after them.
+  void keepImage(const ImageMessage& image) {
+    images_[{image.t_ns, image.camera}] = image.image;
+    while (images_.size() > 8 * rig_->cameras.size()) images_.erase(images_.begin());
+  }
+
+  void follow(const MapViewMessage& view) {
+    if (!view.inertial) {
+      ++frames_before_gravity_;
+      return;
+    }
+    if (map_ && view.map != *map_) {
+      walls_given_up_ += detector_->tracker().walls().size();
+      detector_ = std::make_unique<WallDetector>(detector_params_);
+      fit_poses_.clear();
+    }
+    map_ = view.map;
+    if (label_rate_hz_ <= 0.0 || !last_labelled_ || view.t - *last_labelled_ >= 0.9 / label_rate_hz_) {
+      label(view);
+      last_labelled_ = view.t;
+    }
+    if (view.keyframe) fit(view);
+  }
+
+  void label(const MapViewMessage& view) {
+    const auto started = Clock::now();
+    std::vector<LabelledObservation> labelled;
+    for (std::size_t c = 0; c < view.stamps_ns.size() && c < rig_->cameras.size(); ++c) {
+      if (view.stamps_ns[c] < 0) continue;
+      cv::Mat image;
+      if (segmenter_->needsImages()) {
+        const auto it = images_.find({view.stamps_ns[c], static_cast<int>(c)});
+        if (it == images_.end()) continue;
+        image = it->second;
+      }
+      const cv::Mat labels = segmenter_->segment(c, view.stamps_ns[c], image);
+      if (labels.empty()) {
+        ++label_images_missing_;
+        continue;
+      }
+      const Eigen::Vector3d camera_w = (view.T_world_imu * rig_->cameras[c].T_imu_cam).translation();
+      for (const MapViewObservation& o : view.observations) {
+        if (o.camera != static_cast<int>(c)) continue;
+        const SemanticClass label = segmenter_->classAt(labels, static_cast<int>(std::lround(o.pixel.x())),
+                                                        static_cast<int>(std::lround(o.pixel.y())));
+        labelled.push_back({o.point, o.position_w, camera_w, o.normal_w, label});
+      }
+    }
+    detector_->observe(labelled);
+    observations_labelled_ += labelled.size();
+    ++frames_labelled_;
+    time_labels_s_ += secondsSince(started);
+  }
+
+  void fit(const MapViewMessage& view) {
+    const auto started = Clock::now();
+    std::vector<MapPointPosition> points;
+    points.reserve(view.local_points.size());
+    for (const MapViewPoint& p : view.local_points) points.push_back({p.point, p.position_w});
+    // The keyframe's own sight lines (its frame's matched points) for the occlusion check.
+    std::vector<SightLine> sight_lines;
+    sight_lines.reserve(view.observations.size());
+    for (const MapViewObservation& o : view.observations) {
+      if (o.camera < 0 || static_cast<std::size_t>(o.camera) >= rig_->cameras.size()) continue;
+      const SE3 T_world_cam = view.T_world_keyframe * rig_->cameras[static_cast<std::size_t>(o.camera)].T_imu_cam;
+      sight_lines.push_back({T_world_cam.translation(), o.position_w});
+    }
+    fits_ += detector_->keyframe(*view.keyframe, view.T_world_keyframe, view.T_world_keyframe.translation(), points,
+                                 sight_lines).size();
+    local_points_ += points.size();
+    for (const MapPointPosition& p : points) wall_points_ += detector_->isWallPoint(p.point);
+    fit_poses_[*view.keyframe] = view.T_world_keyframe;
+    ++keyframes_fitted_;
+    time_fitting_s_ += secondsSince(started);
+  }
+
+  // Each wall moved with its best-supported keyframe from the fit to the final estimate.
+  std::vector<TrackedWall> finalWalls() {
+    const std::vector<TrackedWall>& tracked = detector_->tracker().walls();
+    if (!final_poses_) return tracked;
+    const std::map<std::uint64_t, SE3> final_poses(final_poses_->T_world_imu.begin(), final_poses_->T_world_imu.end());
+    std::vector<TrackedWall> walls;
+    for (const TrackedWall& wall : tracked) {
+      const std::uint64_t keyframe = bestMeasurement(wall).keyframe;
+      const auto now = final_poses.find(keyframe);
+      const auto then = fit_poses_.find(keyframe);
+      if (now == final_poses.end() || then == fit_poses_.end()) {
+        ++walls_not_carried_;
+        continue;
+      }
+      walls.push_back(movedBy(wall, now->second * then->second.inverse()));
+    }
+    return walls;
+  }
+
+  std::unique_ptr<Segmenter> segmenter_;
+  WallDetectorParams detector_params_;
+  std::string file_;
+  double label_rate_hz_ = 0.0;
+
+  const Rig* rig_ = nullptr;
+  std::string output_path_;
+  std::unique_ptr<WallDetector> detector_;
+  std::optional<std::uint64_t> map_;
+  std::optional<double> last_labelled_;
+  std::map<std::pair<std::int64_t, int>, cv::Mat> images_;  // (stamp, camera), oldest first
+  std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
+  std::shared_ptr<const KeyFramePosesMessage> final_poses_;
+
+  std::size_t frames_labelled_ = 0, frames_before_gravity_ = 0, observations_labelled_ = 0, label_images_missing_ = 0;
+  std::size_t keyframes_fitted_ = 0, fits_ = 0, local_points_ = 0, wall_points_ = 0, walls_written_ = 0, confirmed_ = 0, walls_given_up_ = 0, walls_not_carried_ = 0;
+  double time_labels_s_ = 0.0, time_fitting_s_ = 0.0;
+};
+
+}  // namespace
+
+MVP_REGISTER_MODULE(WallDetectionModule, "wall_detection");
+
+}  // namespace mvp

@@ -30,6 +30,17 @@ std::size_t countStatus(const WallEvaluation& evaluation, DetectionStatus status
   return count;
 }
 
+const char* statusName(DetectionStatus status) {
+  switch (status) {
+    case DetectionStatus::kTruePositive: return "tp";
+    case DetectionStatus::kDuplicate: return "duplicate";
+    case DetectionStatus::kFalsePositive: return "fp";
+    case DetectionStatus::kIgnored: return "ignored";
+    case DetectionStatus::kTentative: return "tentative";
+  }
+  return "?";
+}
+
 }  // namespace
 
 json trajectoryReportJson(const TrajectoryEvaluation& e) {
@@ -77,6 +88,9 @@ json wallReportJson(const WallEvaluation& e) {
   detection["duplicates"] = countStatus(e, DetectionStatus::kDuplicate);
   detection["ignored"] = countStatus(e, DetectionStatus::kIgnored);
   detection["tentative"] = countStatus(e, DetectionStatus::kTentative);
+  json outcomes = json::array();  // per wall of walls.json, in file order
+  for (const DetectionOutcome& outcome : e.detections) outcomes.push_back(statusName(outcome.detection));
+  detection["outcomes"] = outcomes;
   return {{"wall_detection", detection}, {"wall_matching", countsJson(e.matching)}};
 }
 

@@ -18,8 +18,10 @@ from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
 
 def wall_scores(report):
     d = report["wall_detection"]
+    f = report["wall_detection_per_face"]
     return {"tp": d["tp"], "fp": d["fp"], "fn": d["fn"], "duplicates": d["duplicates"], "precision": d["precision"],
-            "recall": d["recall"], "reference_walls": d["reference_walls"]}
+            "recall": d["recall"], "reference_walls": d["reference_walls"],
+            "per_face": {"tp": f["tp"], "fp": f["fp"], "fn": f["fn"]}}
 
 
 def pooled(scores):
@@ -97,7 +99,12 @@ def main():
                      f"{r['recall']:.3f} | {r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
                      f"{r['ape_3d_mean_m']:.3f} |")
     p = result["shipped_pooled"]
+    f = pooled([r["per_face"] for r in shipped])
+    result["shipped_pooled_per_face"] = f
+    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
     lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | |", "",
+              f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
+              f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",
               f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios:", "",
               "| variant | TP | FP | FN | precision | recall |", "|---|---:|---:|---:|---:|---:|"]
     for name, entry in result["ablation"].items():

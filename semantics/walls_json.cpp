@@ -16,6 +16,7 @@ nlohmann::json wallsJson(const std::vector<TrackedWall>& walls) {
                    {"normal", {n.x(), n.y()}},
                    {"state", toString(wall.state)},
                    {"observers", observers},
+                   {"best_inliers", wall.best_inliers},
                    {"plan_face", nullptr}});
   }
   return {{"walls", out}};

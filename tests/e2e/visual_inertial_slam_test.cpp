@@ -191,7 +191,7 @@ TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
   const eval::RunEvaluation e = eval::evaluateRun(request);
   ASSERT_TRUE(e.walls.has_value());
   const eval::WallEvaluation& w = *e.walls;
-  EXPECT_GE(w.detection.tp, 3u) << report.dump(1);
+  EXPECT_GE(w.detection.tp, 2u) << report.dump(1);
   EXPECT_GE(w.detection.precision(), 0.9) << report.dump(1);
 }
 

@@ -189,6 +189,19 @@ VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
   return {SE3(T1.rotation() * dR, p), std::nullopt};
 }
 
+std::vector<MapPointId> VisualInertialSlam::pointsNear(const Map& map, const Eigen::Vector3d& position) const {
+  std::set<MapPointId> points;
+  for (const auto& [id, kf] : map.keyFrames()) {
+    if ((kf.T_world_imu.translation() - position).norm() > params_.relocalization_radius_m) continue;
+    for (const auto& camera : kf.points) {
+      for (const auto& point : camera) {
+        if (point && map.hasMapPoint(*point)) points.insert(*point);
+      }
+    }
+  }
+  return {points.begin(), points.end()};
+}
+
 std::vector<MapPointId> VisualInertialSlam::localPoints(const Map& map) const {
   std::set<KeyFrameId> keyframes{*last_keyframe_};
   for (const auto& [id, shared] : map.covisibleKeyFrames(*last_keyframe_)) {
@@ -222,6 +235,22 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
     if (inertial_initialized_) tracking.min_inliers = params_.min_inliers_inertial;
     tracked = trackLocalMap(map, local, frame.cameras, rig_, predicted, tracking,
                             params_.inertial_tracking_prior ? prediction.prior : std::nullopt);
+    if (!tracked.tracked && params_.relocalize &&
+        frame.t - last_relocalization_attempt_ >= params_.relocalization_interval_s) {
+      last_relocalization_attempt_ = frame.t;
+      ++counters_.relocalization_attempts;
+      std::vector<MapPointId> candidates = pointsNear(map, predicted.translation());
+      RelocalizationResult relocalized =
+          relocalize(map, candidates, frame.cameras, rig_, params_.relocalization, tracking);
+      spdlog::debug("relocalization at t={:.2f}: {} candidates, {} matches, {} RANSAC inliers: {}", frame.t,
+                    candidates.size(), relocalized.matches, relocalized.ransac_inliers,
+                    relocalized.success ? "found" : relocalized.failure);
+      if (relocalized.success) {
+        ++counters_.relocalized;
+        tracked = std::move(relocalized.tracked);
+        local = std::move(candidates);
+      }
+    }
   }
   const KeyFrame& reference = map.keyFrame(*last_keyframe_);
   spdlog::trace("frame t={:.3f}: {} local points, {} matches, {} inliers, p=({:.2f} {:.2f} {:.2f}) predicted ({:.2f} {:.2f} {:.2f})",
@@ -550,6 +579,8 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"frames_lost", counters_.lost},
           {"frames_imu_propagated", counters_.imu_propagated},
           {"keyframes_while_lost", counters_.keyframes_while_lost},
+          {"relocalization_attempts", counters_.relocalization_attempts},
+          {"relocalized", counters_.relocalized},
           {"frames_tracked_before_the_map", counters_.premap_tracked},
           {"map_resets", counters_.map_resets},
           {"keyframes_created", counters_.keyframes},

@@ -38,6 +38,7 @@
 #include "frontend/mapping/temporal_triangulation.hpp"
 #include "frontend/slam/imu_buffer.hpp"
 #include "frontend/tracking/local_map_tracking.hpp"
+#include "frontend/tracking/relocalization.hpp"
 
 namespace mvp {
 
@@ -48,6 +49,14 @@ struct VisualInertialSlamParams {
   TemporalTriangulationParams triangulation;
   LocalBundleAdjustmentParams local_ba;
   InertialInitParams inertial;
+  RelocalizationParams relocalization;
+  // A frame that cannot be tracked from the prediction is relocalized against the points of the keyframes
+  // within relocalization_radius_m of the predicted position (the IMU's guess keeps the search local;
+  // ours, standing in for the keyframe database of place recognition), at most once per interval (the
+  // descriptor search costs ~0.1 s).
+  bool relocalize = true;
+  double relocalization_interval_s = 0.25;
+  double relocalization_radius_m = 10.0;
   std::vector<int> cameras;               // rig cameras used; empty = all
   bool parallel_extraction = true;        // one thread per camera (off in the deterministic mode)
   double init_window_s = 1.0;             // oldest reference frame of the two-view initialization
@@ -138,6 +147,7 @@ class VisualInertialSlam {
   Prediction predictPose(double t) const;
   void track(std::size_t index, const RigFrame& frame);
   std::vector<MapPointId> localPoints(const Map& map) const;
+  std::vector<MapPointId> pointsNear(const Map& map, const Eigen::Vector3d& position) const;
   bool needKeyFrame(double t, std::size_t inliers) const;
   KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void localMapping(Map& map, KeyFrameId keyframe);
@@ -169,10 +179,11 @@ class VisualInertialSlam {
   double inertial_init_time_ = 0.0;
   std::size_t refinements_done_ = 0;
   std::shared_ptr<MapViewMessage> map_view_;
+  double last_relocalization_attempt_ = -1e18;
 
   struct Counters {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
-    std::size_t keyframes_while_lost = 0;
+    std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     double inertial_scale = 0.0;
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;  // tracking_s includes mapping_s

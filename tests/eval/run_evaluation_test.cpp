@@ -63,13 +63,21 @@ TEST(RunEvaluation, DatasetAndRunFolders) {
   EXPECT_NE(summary.find("coverage 100.00%"), std::string::npos) << summary;
 }
 
+// Two ground-truth walls a (y = 0) and b (x = 0); the run detected a only.
+struct WallFolders {
+  Folders folders = makeFolders();
+  WallFace a = test::face({0, 0}, {6, 0}, {0, 1});
+  WallFace b = test::face({0, 2}, {0, 8}, {1, 0});
+  WallFolders() {
+    test::writeWalls(folders.dataset + "/walls_gt.json", {test::groundTruthWall(a), test::groundTruthWall(b)}, true);
+    test::writeWalls(folders.run + "/walls.json", {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a)},
+                     false);
+  }
+};
+
 TEST(RunEvaluation, WallsAreScoredWhenTheDatasetHasWallsGt) {
-  const Folders folders = makeFolders();
-  const WallFace a = test::face({0, 0}, {6, 0}, {0, 1});
-  const WallFace b = test::face({0, 2}, {0, 8}, {1, 0});
-  test::writeWalls(folders.dataset + "/walls_gt.json", {test::groundTruthWall(a), test::groundTruthWall(b)}, true);
-  test::writeWalls(folders.run + "/walls.json", {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a)},
-                   false);
+  const WallFolders w;
+  const Folders& folders = w.folders;
   EvaluationRequest request;
   request.dataset_dir = folders.dataset;
   request.run_dir = folders.run;
@@ -92,12 +100,10 @@ TEST(RunEvaluation, WallsAreScoredWhenTheDatasetHasWallsGt) {
 }
 
 TEST(RunEvaluation, AnotherWallsFileReplacesTheRunsOwn) {
-  const Folders folders = makeFolders();
-  const WallFace a = test::face({0, 0}, {6, 0}, {0, 1});
-  const WallFace b = test::face({0, 2}, {0, 8}, {1, 0});
-  test::writeWalls(folders.dataset + "/walls_gt.json", {test::groundTruthWall(a), test::groundTruthWall(b)}, true);
-  test::writeWalls(folders.run + "/walls.json", {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a)},
-                   false);
+  const WallFolders w;
+  const Folders& folders = w.folders;
+  const WallFace& a = w.a;
+  const WallFace& b = w.b;
   const std::string variant = folders.run + "/walls_variant.json";
   test::writeWalls(variant,
                    {test::detectedWall(test::face({0.5, 0.1}, {5, 0.1}, {0, 1}), a),

@@ -93,6 +93,16 @@ std::vector<cv::Point> pixelPath(const MapView& view, const std::vector<StampedP
   return points;
 }
 
+// A wall segment in panel pixels, cut to the map panel (walls of the whole site reach past a zoomed
+// view); false when none of it is inside.
+bool wallInPanel(const MapView& view, const WallFace& face, cv::Point2d* a, cv::Point2d* b) {
+  cv::Point pa = view.toPixel(face.p0), pb = view.toPixel(face.p1);
+  if (!cv::clipLine(view.panel(), pa, pb)) return false;
+  *a = pa;
+  *b = pb;
+  return true;
+}
+
 void drawInitialPose(cv::Mat& canvas, const MapView& view, const SE3& T_plan_cam0) {
   const cv::Point centre = view.toPixel(T_plan_cam0.translation().head<2>());
   // cam0 looks along its z axis; its direction in the plan shows where the run starts facing.
@@ -179,8 +189,9 @@ cv::Mat renderRunPlot(const PlotScene& scene) {
     }
     for (std::size_t g = 0; g < scene.ground_truth_walls.size(); ++g) {
       if (!scene.walls->in_reference[g] || detected[g]) continue;
-      const WallFace& face = scene.ground_truth_walls[g].face;
-      draw::dashedLine(canvas, view.toPixelExact(face.p0), view.toPixelExact(face.p1), draw::colour::kWallMissed, 3);
+      cv::Point2d a, b;
+      if (!wallInPanel(view, scene.ground_truth_walls[g].face, &a, &b)) continue;
+      draw::dashedLine(canvas, a, b, draw::colour::kWallMissed, 3);
       any_missed = true;
     }
   }
@@ -198,10 +209,12 @@ cv::Mat renderRunPlot(const PlotScene& scene) {
     const Wall& wall = scene.detected_walls[k];
     const DetectionOutcome* outcome = scene.walls ? &scene.walls->detections[k] : nullptr;
     const WallStyle style = styleOf(wall, outcome);
+    cv::Point2d a, b;
+    if (!wallInPanel(view, wall.face, &a, &b)) continue;
     if (style.style == LegendEntry::Style::kDashed) {
-      draw::dashedLine(canvas, view.toPixelExact(wall.face.p0), view.toPixelExact(wall.face.p1), style.colour, 2);
+      draw::dashedLine(canvas, a, b, style.colour, 2);
     } else {
-      cv::line(canvas, view.toPixel(wall.face.p0), view.toPixel(wall.face.p1), style.colour, 5, cv::LINE_AA);
+      cv::line(canvas, cv::Point(a), cv::Point(b), style.colour, 5, cv::LINE_AA);
     }
     if (std::find(wall_labels.begin(), wall_labels.end(), style.label) == wall_labels.end()) {
       wall_labels.push_back(style.label);

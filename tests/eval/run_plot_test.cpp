@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
+#include "eval/plot/drawing.hpp"
 #include "tests/eval/plot_test_scene.hpp"
 #include "tests/support/shared_data.hpp"
 
@@ -57,6 +58,19 @@ TEST(RunPlot, SceneFollowsThePlanSidecarAndTheEvaluation) {
   const PlotScene aligned = loadPlotScene({folders.dataset, folders.run, root + "/x.png", true});
   EXPECT_TRUE(aligned.estimate_aligned);
   EXPECT_NE(aligned.estimate.front().pose.translation(), scene.estimate.front().pose.translation());
+}
+
+TEST(RunPlot, WallsAreCutAtTheMapPanel) {
+  const std::string root = mvp::test::scratchDir();
+  const test::PlotFolders folders = test::writePlotScene(root);
+  PlotScene scene = loadPlotScene({folders.dataset, folders.run, root + "/x.png", false});
+  // A false wall from inside the plan to 50 m north of it: drawn up to the panel's top edge only.
+  scene.detected_walls.push_back(test::detectedWall(test::face({0.0, 0.0}, {0.0, 50.0}, {1, 0}), std::nullopt));
+  scene.walls->detections.push_back({DetectionStatus::kFalsePositive, MatchStatus::kRightlyUnmatched, std::nullopt});
+  const cv::Mat image = renderRunPlot(scene);
+  const cv::Scalar false_wall = draw::colour::kWallFalse;
+  EXPECT_GT(countColour(image, false_wall), 200);
+  EXPECT_EQ(countColour(image.rowRange(0, 95), false_wall), 0);  // the title band above the panel
 }
 
 TEST(RunPlot, WithoutGroundTruthDrawsTheEstimateOnly) {

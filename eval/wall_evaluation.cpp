@@ -134,10 +134,9 @@ double Counts::f1() const {
 }
 
 bool liesOn(const WallFace& detection, const WallFace& wall, const WallRules& rules) {
-  const Segment2 d = segmentOf(detection);
-  const Segment2 w = segmentOf(wall);
-  return lineAngleDeg(d, w) <= rules.max_angle_deg && meanDistanceToLine(d, w) <= rules.max_mean_distance_m &&
-         overlapLength(d, w) >= rules.min_overlap_fraction * d.length();
+  Wall single;
+  single.face = wall;
+  return liesOnWall(detection, {single}, {0}, rules, nullptr).has_value();
 }
 
 bool facesCoincide(const WallFace& a, const WallFace& b, const WallRules& rules) {

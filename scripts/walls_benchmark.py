@@ -86,6 +86,7 @@ def main():
             ablated[name].append({"scenario": scenario, **wall_scores(evaluate(binary, data, ablation_dir, pathlib.Path(file)))})
 
     result = {"suite": str(suite_path.relative_to(ROOT)), "shipped": shipped, "shipped_pooled": pooled(shipped),
+              "shipped_pooled_per_face": pooled([r["per_face"] for r in shipped]),
               "ablation": {name: {"runs": rows, "pooled": pooled(rows)} for name, rows in ablated.items()}}
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -99,9 +100,7 @@ def main():
                      f"{r['recall']:.3f} | {r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
                      f"{r['ape_3d_mean_m']:.3f} |")
     p = result["shipped_pooled"]
-    f = pooled([r["per_face"] for r in shipped])
-    result["shipped_pooled_per_face"] = f
-    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
+    f = result["shipped_pooled_per_face"]
     lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | |", "",
               f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
               f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",

@@ -20,6 +20,7 @@ struct Match {
   int camera;
   std::size_t keypoint;
   MapPointId point;
+  int distance;  // between the descriptors
 };
 
 // For every keypoint, the candidate with the nearest descriptor, kept when it is near enough and clearly
@@ -30,7 +31,6 @@ std::vector<Match> matchByDescriptor(const Map& map, const std::vector<MapPointI
   points.reserve(candidates.size());
   for (const MapPointId id : candidates) points.push_back(&map.mapPoint(id));
   std::vector<Match> matches;
-  std::vector<int> distance_of;  // per match
   std::unordered_map<MapPointId, std::size_t> match_of_point;
   for (std::size_t c = 0; c < frame.size(); ++c) {
     for (std::size_t k = 0; k < frame[c].size(); ++k) {
@@ -47,15 +47,13 @@ std::vector<Match> matchByDescriptor(const Map& map, const std::vector<MapPointI
         }
       }
       if (!best_point || best > params.max_descriptor_distance || best > params.ratio * second) continue;
+      const Match match{static_cast<int>(c), k, best_point->id, best};
       const auto [it, inserted] = match_of_point.try_emplace(best_point->id, matches.size());
-      if (!inserted) {
-        if (distance_of[it->second] <= best) continue;
-        matches[it->second] = {static_cast<int>(c), k, best_point->id};
-        distance_of[it->second] = best;
-        continue;
+      if (inserted) {
+        matches.push_back(match);
+      } else if (best < matches[it->second].distance) {
+        matches[it->second] = match;
       }
-      matches.push_back({static_cast<int>(c), k, best_point->id});
-      distance_of.push_back(best);
     }
   }
   return matches;

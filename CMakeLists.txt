@@ -53,7 +53,7 @@ include(cmake/mvp_library.cmake)
 mvp_add_library(core    DEPENDS Eigen3::Eigen Ceres::ceres ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
                         SQLite::SQLite3 PkgConfig::LIBZIP)
 mvp_add_library(factors DEPENDS mvp_core)
-mvp_add_library(backend DEPENDS mvp_factors)
+mvp_add_library(backend DEPENDS mvp_factors mvp_floorplan)
 mvp_add_library(frontend DEPENDS mvp_backend opengv)
 mvp_add_library(semantics DEPENDS mvp_core)
 mvp_add_library(floorplan DEPENDS mvp_core PkgConfig::DXFLIB ${GeographicLib_LIBRARIES})

@@ -6,6 +6,7 @@
 #include "backend/optimizer.hpp"
 #include "core/error.hpp"
 #include "core/geometry/pose4dof.hpp"
+#include "factors/plan_prior_factor.hpp"
 #include "factors/plane_alignment_factor.hpp"
 #include "factors/plane_projection_factor.hpp"
 #include "factors/pose_prior_4dof_factor.hpp"
@@ -14,11 +15,15 @@
 namespace mvp {
 namespace {
 
-// Weak hold of the window's oldest keyframe: it only removes the along-wall and vertical gauge freedom a
-// single wall leaves. Holding it hard would resist the very correction the wall asks for (in
-// tests/backend/plan_mini_graph_test.cpp a fixed drifted keyframe left 0.51 of 0.75 m of error).
-constexpr double kWeakPriorSigmaYaw = 1.0;    // rad
-constexpr double kWeakPriorSigmaTranslation = 10.0;  // m
+// The hold of the window's oldest keyframe removes just the gauge freedom a single wall leaves: stiff
+// along the wall and vertically, nearly free across it and in yaw. Holding it hard in every direction
+// would resist the very correction the wall asks for (in tests/backend/plan_mini_graph_test.cpp a fixed
+// drifted keyframe left 0.51 of 0.75 m of error); holding it weakly in every direction (10 m) let the
+// keyframes slide 11 m along the wall on a real map, where the observers' normals differ by a few
+// milliradians and sliding along the wall is the cheapest way to trade their distances.
+constexpr double kGaugeSigmaFree_m = 10.0;    // across the wall
+constexpr double kGaugeSigmaHeld_m = 0.01;    // along it and vertically
+constexpr double kGaugeSigmaYaw_rad = 1.0;
 
 // Observers, the span between them, their covisibility neighbours; the most recent `cap` of those.
 std::vector<std::size_t> freeKeyframes(const MiniGraphProblem& p, std::size_t cap) {
@@ -90,8 +95,12 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   if (oldest == 0 && !p.earlier_correction) {
     graph.fix(X(0));
   } else {
-    graph.emplace<PosePrior4DofFactor>(X(oldest), Pose4Dof::fromSE3(p.poses[oldest]), kWeakPriorSigmaYaw,
-                                       kWeakPriorSigmaTranslation);
+    const Eigen::Vector3d n = p.plan.normal();
+    const std::vector<Eigen::Vector3d> held{Eigen::Vector3d(-n.y(), n.x(), 0.0), Eigen::Vector3d::UnitZ()};
+    const double tau = 1.0 / (kGaugeSigmaFree_m * kGaugeSigmaFree_m);
+    const PlanPriorWeights gauge{1.0 / (kGaugeSigmaHeld_m * kGaugeSigmaHeld_m) - tau, tau,
+                                 1.0 / (kGaugeSigmaYaw_rad * kGaugeSigmaYaw_rad)};
+    graph.emplace<PlanPriorFactor>(X(oldest), p.poses[oldest], held, gauge);
   }
 
   OptimizerOptions options;

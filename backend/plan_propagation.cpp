@@ -27,6 +27,7 @@ PropagationParams PropagationParams::fromConfig(const ConfigNode& node) {
   p.relative_sigma_yaw = node.getInRange<double>("relative_sigma_yaw", p.relative_sigma_yaw, 1e-9, 10.0);
   p.relative_sigma_translation =
       node.getInRange<double>("relative_sigma_translation", p.relative_sigma_translation, 1e-9, 100.0);
+  p.prior = PlanPriorWeights::fromConfig(node.child("prior", true), p.prior);
   return p;
 }
 
@@ -81,12 +82,12 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
   PropagationResult result;
   for (const StoredCorrection& c : p.previous) {
     if (c.keyframe < begin) continue;
-    graph.emplace<PlanPriorFactor>(X(c.keyframe), c.target, c.wall_normals, PlanPriorWeights::propagation());
+    graph.emplace<PlanPriorFactor>(X(c.keyframe), c.target, c.wall_normals, params.prior);
     result.same_axis_priors += c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot);
   }
   for (const CorrectedTarget& t : p.fresh) {
     graph.emplace<PlanPriorFactor>(X(t.keyframe), t.target, std::vector<Eigen::Vector3d>{t.wall_normal},
-                                   PlanPriorWeights::propagation());
+                                   params.prior);
   }
   OptimizerOptions options;
   options.linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;

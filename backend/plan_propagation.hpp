@@ -14,6 +14,7 @@
 
 #include "backend/plan_mini_graph.hpp"
 #include "core/config/config.hpp"
+#include "factors/plan_prior_factor.hpp"
 
 namespace mvp {
 
@@ -29,7 +30,9 @@ struct PropagationParams {
   double parallel_dot = 0.9;            // |n_i . n_j| for "same axis", the association's value
   double relative_sigma_yaw = 0.005;    // rad
   double relative_sigma_translation = 0.02;  // m
+  PlanPriorWeights prior = PlanPriorWeights::propagation();
 
+  // Keys as the fields; prior {s, tau, lambda_r}.
   static PropagationParams fromConfig(const ConfigNode& node);
 };
 

@@ -36,6 +36,14 @@ struct PlanPriorResidual {
 
 }  // namespace
 
+PlanPriorWeights PlanPriorWeights::fromConfig(const ConfigNode& node, const PlanPriorWeights& defaults) {
+  PlanPriorWeights w = defaults;
+  w.s = node.getInRange<double>("s", w.s, 0.0, 1e12);
+  w.tau = node.getInRange<double>("tau", w.tau, 1e-12, 1e12);
+  w.lambda_r = node.getInRange<double>("lambda_r", w.lambda_r, 1e-12, 1e12);
+  return w;
+}
+
 PlanPriorFactor::PlanPriorFactor(Key pose, const SE3& target, const std::vector<Eigen::Vector3d>& wall_normals,
                                  const PlanPriorWeights& weights)
     : target_(target), normals_(wall_normals), weights_(weights) {

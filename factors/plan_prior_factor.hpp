@@ -4,6 +4,7 @@
 //   diag(Lambda_t, lambda_r I3),  Lambda_t = tau I3 + s sum_{n in N_k} n n^T
 // so the keyframe is stiff across every wall it observed and nearly free along the walls and vertically.
 // In a 4-DoF graph roll and pitch are held by the manifold, leaving yaw as the rotation it constrains.
+#include "core/config/config.hpp"
 #include "core/geometry/se3.hpp"
 #include "factors/factor.hpp"
 
@@ -17,6 +18,8 @@ struct PlanPriorWeights {
   // The paper's table: propagation graph (tau 1, lambda_r 1e3) and local BA (tau 50, lambda_r 1e4).
   static PlanPriorWeights propagation() { return {1e4, 1.0, 1e3}; }
   static PlanPriorWeights localBundleAdjustment() { return {1e4, 50.0, 1e4}; }
+  // Keys s, tau, lambda_r under `node` (all optional) overriding `defaults`.
+  static PlanPriorWeights fromConfig(const ConfigNode& node, const PlanPriorWeights& defaults);
 };
 
 class PlanPriorFactor final : public Factor {

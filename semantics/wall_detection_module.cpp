@@ -4,9 +4,12 @@
 // done before the SLAM's world is gravity-aligned (its IMU initialized): vertical walls need gravity.
 // When the SLAM starts a new map, the walls of the old one (another frame) are given up.
 //
-// At the end, each wall is carried by how its best-supported keyframe moved between its fit and the
-// final estimate (keyframe_poses, already in the trajectory's frame, the plan's when anchored) and
-// written to `file` (walls.json) in the run folder.
+// After every keyframe's fit the confirmed walls W_s, with their per-keyframe measurements, go out on the
+// topic `walls` (for the plan integration). When the plan integration moves keyframes (plan_correction),
+// the walls move with their best-supported keyframe; the plan faces it matched (wall_matches) are written
+// with the walls. At the end, each wall is carried by how its best-supported keyframe moved between its
+// fit and the final estimate (keyframe_poses, already in the trajectory's frame, the plan's when
+// anchored) and written to `file` (walls.json) in the run folder.
 //
 // Keys: segmenter {type, classes, ...} (see segmenter.hpp), labels {..}, fit {..}, track {..},
 // local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame).
@@ -19,6 +22,7 @@
 #include "core/error.hpp"
 #include "core/pipeline/messages.hpp"
 #include "core/pipeline/module.hpp"
+#include "core/pipeline/plan_correction_deltas.hpp"
 #include "semantics/segmenter.hpp"
 #include "semantics/wall_detector.hpp"
 #include "semantics/walls_json.hpp"
@@ -43,10 +47,14 @@ class WallDetectionModule : public Module {
   }
 
   std::vector<PortSpec> inputs() const override {
-    std::vector<PortSpec> ports{port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses")};
+    std::vector<PortSpec> ports{port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses"),
+                                port<PlanCorrectionMessage>("plan_correction", true),
+                                port<WallMatchMessage>("wall_matches", true)};
     if (segmenter_->needsImages()) ports.push_back(port<ImageMessage>("image"));
     return ports;
   }
+
+  std::vector<PortSpec> outputs() const override { return {port<WallsMessage>("walls")}; }
 
   void start(const RunContext& context) override {
     if (!context.rig) throw Error(name(), "", "wall_detection needs the rig");
@@ -56,11 +64,16 @@ class WallDetectionModule : public Module {
     detector_ = std::make_unique<WallDetector>(detector_params_);
   }
 
-  void process(const std::string& topic, const MessagePtr& message, Emitter& /*out*/) override {
+  void process(const std::string& topic, const MessagePtr& message, Emitter& out) override {
     if (topic == "image") {
       keepImage(static_cast<const ImageMessage&>(*message));
     } else if (topic == "map_view") {
-      follow(static_cast<const MapViewMessage&>(*message));
+      follow(static_cast<const MapViewMessage&>(*message), out);
+    } else if (topic == "plan_correction") {
+      carry(static_cast<const PlanCorrectionMessage&>(*message));
+    } else if (topic == "wall_matches") {
+      const auto& match = static_cast<const WallMatchMessage&>(*message);
+      matches_[match.wall] = match;
     } else {
       final_poses_ = std::static_pointer_cast<const KeyFramePosesMessage>(message);
     }
@@ -74,7 +87,7 @@ class WallDetectionModule : public Module {
       walls = finalWalls();
     }
     for (const TrackedWall& wall : walls) confirmed_ += wall.state == WallState::Confirmed;
-    writeWallsJson(output_path_, walls);
+    writeWallsJson(output_path_, walls, matches_);
     walls_written_ = walls.size();
   }
 
@@ -104,7 +117,7 @@ class WallDetectionModule : public Module {
     while (images_.size() > 8 * rig_->cameras.size()) images_.erase(images_.begin());
   }
 
-  void follow(const MapViewMessage& view) {
+  void follow(const MapViewMessage& view, Emitter& out) {
     if (!view.inertial) {
       ++frames_before_gravity_;
       return;
@@ -119,7 +132,32 @@ class WallDetectionModule : public Module {
       label(view);
       last_labelled_ = view.t;
     }
-    if (view.keyframe) fit(view);
+    if (view.keyframe) {
+      fit(view);
+      emitConfirmed(view, out);
+    }
+  }
+
+  void emitConfirmed(const MapViewMessage& view, Emitter& out) const {
+    auto message = std::make_shared<WallsMessage>();
+    message->t = view.t;
+    message->map = view.map;
+    message->keyframe = *view.keyframe;
+    for (const TrackedWall* wall : detector_->tracker().confirmed()) {
+      ConfirmedWall confirmed{wall->id, wall->plane.normal(), wall->plane.distance, wall->p0, wall->p1, {}};
+      for (const WallMeasurement& m : wall->measurements) confirmed.measurements.push_back({m.keyframe, m.normal_body, m.distance_body});
+      message->walls.push_back(std::move(confirmed));
+    }
+    if (!message->walls.empty()) out.emit("walls", message);
+  }
+
+  void carry(const PlanCorrectionMessage& correction) {
+    if (!map_ || correction.map != *map_) return;
+    std::vector<std::uint64_t> keyframes;
+    for (const auto& [id, pose] : fit_poses_) keyframes.push_back(id);
+    const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, keyframes);
+    detector_->carry(deltas);
+    for (const auto& [id, delta] : deltas) fit_poses_[id] = delta * fit_poses_[id];
   }
 
   void label(const MapViewMessage& view) {
@@ -206,6 +244,7 @@ class WallDetectionModule : public Module {
   std::map<std::pair<std::int64_t, int>, cv::Mat> images_;  // (stamp, camera), oldest first
   std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
   std::shared_ptr<const KeyFramePosesMessage> final_poses_;
+  std::map<int, WallMatchMessage> matches_;  // wall id -> the plan face the plan integration matched
 
   std::size_t frames_labelled_ = 0, frames_before_gravity_ = 0, observations_labelled_ = 0, label_images_missing_ = 0;
   std::size_t keyframes_fitted_ = 0, fits_ = 0, local_points_ = 0, wall_points_ = 0, walls_written_ = 0, confirmed_ = 0, walls_given_up_ = 0, walls_not_carried_ = 0;

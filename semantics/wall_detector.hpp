@@ -56,6 +56,7 @@ class WallDetector {
 
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
+  void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) { tracker_.carry(delta_by_keyframe); }
 
  private:
   WallDetectorParams params_;

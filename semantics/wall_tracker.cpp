@@ -127,6 +127,13 @@ std::vector<const TrackedWall*> WallTracker::confirmed() const {
   return out;
 }
 
+void WallTracker::carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) {
+  for (TrackedWall& wall : walls_) {
+    const auto it = delta_by_keyframe.find(bestMeasurement(wall).keyframe);
+    if (it != delta_by_keyframe.end()) wall = movedBy(wall, it->second);
+  }
+}
+
 TrackedWall movedBy(const TrackedWall& wall, const SE3& delta) {
   TrackedWall moved = wall;
   const auto move = [&](const Eigen::Vector2d& p) { return Eigen::Vector3d(delta * Eigen::Vector3d(p.x(), p.y(), 0.0)); };

@@ -7,6 +7,7 @@
 // being re-fitted are dropped; walls that grow into each other are merged.
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -55,6 +56,9 @@ class WallTracker {
   void update(std::uint64_t keyframe, const SE3& T_world_body, const std::vector<FittedWall>& fits);
 
   const std::vector<TrackedWall>& walls() const { return walls_; }
+  // Keyframes moved (world to world, by keyframe id; the plan integration): each wall moves with its
+  // best-supported keyframe, as at the end of the run. Its keyframe-frame measurements stay.
+  void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe);
   std::vector<const TrackedWall*> confirmed() const;
 
  private:

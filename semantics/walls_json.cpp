@@ -4,12 +4,20 @@
 
 namespace mvp {
 
-nlohmann::json wallsJson(const std::vector<TrackedWall>& walls) {
+nlohmann::json wallsJson(const std::vector<TrackedWall>& walls, const std::map<int, WallMatchMessage>& matches) {
   nlohmann::json out = nlohmann::json::array();
   for (const TrackedWall& wall : walls) {
     nlohmann::json observers = nlohmann::json::array();
     for (const WallMeasurement& m : wall.measurements) observers.push_back(m.keyframe);
     const Eigen::Vector3d n = wall.plane.normal();
+    nlohmann::json plan_face = nullptr;
+    if (const auto match = matches.find(wall.id); match != matches.end()) {
+      const WallMatchMessage& m = match->second;
+      plan_face = {{"p0", {m.p0.x(), m.p0.y()}},
+                   {"p1", {m.p1.x(), m.p1.y()}},
+                   {"normal", {m.normal.x(), m.normal.y()}},
+                   {"class", m.wall_class}};
+    }
     out.push_back({{"id", wall.id},
                    {"p0", {wall.p0.x(), wall.p0.y()}},
                    {"p1", {wall.p1.x(), wall.p1.y()}},
@@ -17,13 +25,14 @@ nlohmann::json wallsJson(const std::vector<TrackedWall>& walls) {
                    {"state", toString(wall.state)},
                    {"observers", observers},
                    {"best_inliers", wall.best_inliers},
-                   {"plan_face", nullptr}});
+                   {"plan_face", plan_face}});
   }
   return {{"walls", out}};
 }
 
-void writeWallsJson(const std::string& path, const std::vector<TrackedWall>& walls) {
-  writeJsonFile(path, wallsJson(walls));
+void writeWallsJson(const std::string& path, const std::vector<TrackedWall>& walls,
+                    const std::map<int, WallMatchMessage>& matches) {
+  writeJsonFile(path, wallsJson(walls, matches));
 }
 
 }  // namespace mvp

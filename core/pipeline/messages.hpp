@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 #include <opencv2/core.hpp>
@@ -48,9 +49,10 @@ struct MapViewPoint {
 };
 
 // Topic "map_view": what one tracked frame did to the SLAM's map (t = IMU clock), for modules that follow
-// the map without owning it (the wall module): the points it matched, and, when the frame became a
-// keyframe, the local map's points after local mapping. Positions and poses are in the SLAM world frame of
-// map `map` at that moment (gravity-aligned once `inertial`), not yet anchored to the plan.
+// the map without owning it (the wall module, the plan integration): the points it matched, and, when the
+// frame became a keyframe, the local map's points and every keyframe's pose after local mapping. Positions
+// and poses are in the SLAM world frame of map `map` at that moment (gravity-aligned once `inertial`);
+// `T_plan_world` is the 4-DoF anchor to the plan (init_pose.tum), once the SLAM has fixed it for this map.
 struct MapViewMessage : Message {
   std::uint64_t map = 0;
   bool inertial = false;
@@ -60,6 +62,66 @@ struct MapViewMessage : Message {
   std::optional<std::uint64_t> keyframe;
   SE3 T_world_keyframe;  // the keyframe's pose after local mapping
   std::vector<MapViewPoint> local_points;
+  std::vector<std::pair<std::uint64_t, SE3>> keyframe_poses;  // every keyframe of the map, id order
+  std::vector<std::uint64_t> covisible;  // keyframes sharing map points with the new one
+  std::optional<SE3> T_plan_world;
+  // plan_correction messages the SLAM had received when it made this view: a follower that sent more
+  // knows the view predates the rest.
+  std::size_t plan_corrections_received = 0;
+};
+
+// The wall as one keyframe measured it, n_b . p_b = d_b in that keyframe's body (IMU) frame.
+struct WallMeasurementView {
+  std::uint64_t keyframe = 0;
+  Eigen::Vector3d normal_body = Eigen::Vector3d::UnitX();
+  double distance_body = 0.0;
+};
+
+// One confirmed wall W_s in the SLAM world frame of its map: the vertical plane n . p = distance (n
+// horizontal, towards the side it was seen from) and its extent on it.
+struct ConfirmedWall {
+  int id = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();
+  double distance = 0.0;
+  Eigen::Vector2d p0 = Eigen::Vector2d::Zero(), p1 = Eigen::Vector2d::Zero();
+  std::vector<WallMeasurementView> measurements;
+};
+
+// Topic "walls": after a keyframe's fit, the wall module's confirmed walls (t = IMU clock).
+struct WallsMessage : Message {
+  std::uint64_t map = 0;
+  std::uint64_t keyframe = 0;
+  std::vector<ConfirmedWall> walls;
+};
+
+// Topic "wall_matches": a committed association, the plan face a detected wall was matched to (plan frame).
+struct WallMatchMessage : Message {
+  int wall = 0;
+  Eigen::Vector2d p0 = Eigen::Vector2d::Zero(), p1 = Eigen::Vector2d::Zero();
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitY();
+  std::string wall_class;
+};
+
+// A keyframe's corrected target and the normals of the plan walls behind it (SLAM world frame): the
+// persistent anisotropic prior of later optimizations.
+struct PlanPriorTarget {
+  std::uint64_t keyframe = 0;
+  SE3 target;
+  std::vector<Eigen::Vector3d> normals;
+};
+
+// Topic "plan_correction": the plan integration's write-back (t = IMU clock). Every keyframe from
+// `keyframes.front()` on moved from `before` (the pose the integration saw) to `after`; keyframes newer
+// than the last listed follow the last one's motion. `priors` re-enter the SLAM's later optimizations.
+struct PlanCorrectionMessage : Message {
+  struct Moved {
+    std::uint64_t keyframe = 0;
+    SE3 before, after;
+  };
+  std::uint64_t map = 0;
+  SE3 T_plan_world;  // the anchor the integration put the map on the plan with
+  std::vector<Moved> keyframes;
+  std::vector<PlanPriorTarget> priors;
 };
 
 // Topic "keyframe_poses": once, at the end of the run, the final IMU pose of every keyframe of the SLAM's

@@ -27,6 +27,13 @@ struct KeyFrame {
   // previous -> this; null for the first keyframe. Shared with the inertial factors, which reintegrate it
   // after a large bias change.
   std::shared_ptr<ImuPreintegrator> preintegration;
+  // Step 3 of the plan integration: the corrected target and the normals of the plan walls behind it,
+  // an anisotropic prior whenever the keyframe is in a later inertial BA.
+  struct PlanPrior {
+    SE3 target;
+    std::vector<Eigen::Vector3d> normals;
+  };
+  std::optional<PlanPrior> plan_prior;
 
   // Pose of rig camera `camera` in the world.
   SE3 T_world_cam(const SE3& T_imu_cam) const { return T_world_imu * T_imu_cam; }

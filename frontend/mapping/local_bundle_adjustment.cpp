@@ -24,6 +24,8 @@ LocalBundleAdjustmentParams LocalBundleAdjustmentParams::fromConfig(const Config
   p.reintegrate_bias_change = node.getInRange<double>("reintegrate_bias_change", p.reintegrate_bias_change, 0.0, 1.0);
   p.bias_prior_gyro = node.getInRange<double>("bias_prior_gyro", p.bias_prior_gyro, 1e-6, 10.0);
   p.bias_prior_accel = node.getInRange<double>("bias_prior_accel", p.bias_prior_accel, 1e-6, 10.0);
+  p.plan_priors = node.get<bool>("plan_priors", p.plan_priors);
+  p.plan_prior_weights = PlanPriorWeights::fromConfig(node.child("plan_prior", true), p.plan_prior_weights);
   return p;
 }
 
@@ -213,6 +215,14 @@ LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::
     graph.emplace<BiasRandomWalkFactor>(B(previous), B(kf.id), kf.preintegration->result().dt, noise.gyro_random_walk,
                                         noise.accel_random_walk);
     ++summary.inertial_factors;
+  }
+  if (params.plan_priors) {
+    for (const KeyFrameId id : window) {
+      const KeyFrame& kf = map.keyFrame(id);
+      if (!kf.plan_prior) continue;
+      graph.emplace<PlanPriorFactor>(X(id), kf.plan_prior->target, kf.plan_prior->normals, params.plan_prior_weights);
+      ++summary.plan_priors;
+    }
   }
   visual.addTo(graph, values);
 

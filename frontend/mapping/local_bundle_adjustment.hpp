@@ -12,13 +12,16 @@
 // imu_preintegration and bias_random_walk factors. The keyframe before the window enters with its
 // whole state fixed (it holds position and yaw, gravity holds roll and pitch); without one (the window
 // starts at the map's first keyframe, the full inertial BA after initialization) the first pose is
-// fixed and its bias held by a zero-mean prior. Points and fixed observers as in the visual case.
+// fixed and its bias held by a zero-mean prior. Points and fixed observers as in the visual case. A
+// window keyframe the plan integration corrected keeps its target as a plan_prior factor (the local-BA
+// profile of the paper's table), so later optimizations do not undo the correction.
 //
 // The caller holds the map's unique lock.
 #include <vector>
 
 #include "core/config/config.hpp"
 #include "factors/imu_preintegrator.hpp"
+#include "factors/plan_prior_factor.hpp"
 #include "frontend/map/map.hpp"
 
 namespace mvp {
@@ -34,9 +37,11 @@ struct LocalBundleAdjustmentParams {
   // initializer's sigmas).
   double bias_prior_gyro = 0.1;    // rad/s
   double bias_prior_accel = 0.05;  // m/s^2
+  bool plan_priors = true;  // false: the plan_integration's no_persistence ablation
+  PlanPriorWeights plan_prior_weights = PlanPriorWeights::localBundleAdjustment();
 
   // Keys: pixel_sigma, chi2_threshold, max_iterations, reintegrate_bias_change, bias_prior_gyro,
-  // bias_prior_accel; all optional.
+  // bias_prior_accel, plan_priors, plan_prior {s, tau, lambda_r}; all optional.
   static LocalBundleAdjustmentParams fromConfig(const ConfigNode& node);
 };
 
@@ -47,6 +52,7 @@ struct LocalBundleAdjustmentSummary {
   std::size_t observations = 0;
   std::size_t observations_removed = 0;
   std::size_t inertial_factors = 0;
+  std::size_t plan_priors = 0;
   double initial_cost = 0.0;
   double final_cost = 0.0;
 };

@@ -13,9 +13,14 @@
 #include "core/error.hpp"
 #include "core/geometry/gravity.hpp"
 #include "frontend/matching/projection_matcher.hpp"
+#include "frontend/slam/plan_correction.hpp"
 
 namespace mvp {
 namespace {
+
+// Keyframes sharing this many points are covisible neighbours in the published map view (ORB-SLAM3's
+// covisibility-graph edge threshold).
+constexpr int kCovisibilityMinShared = 15;
 
 cv::Mat grayscale(const cv::Mat& image) {
   if (image.channels() == 1) return image;
@@ -358,6 +363,29 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   for (const MapPointId id : localPoints(map)) {
     if (map.hasMapPoint(id)) map_view_->local_points.push_back({id, map.mapPoint(id).position});
   }
+  for (const auto& [id, kf] : map.keyFrames()) map_view_->keyframe_poses.emplace_back(id, kf.T_world_imu);
+  for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe, kCovisibilityMinShared)) map_view_->covisible.push_back(id);
+}
+
+void VisualInertialSlam::applyPlanCorrection(const PlanCorrectionMessage& correction) {
+  Map& map = atlas_.activeMap();
+  PlanCorrectionSummary applied;
+  {
+    const std::unique_lock lock(map.mutex());
+    applied = mvp::applyPlanCorrection(map, correction);
+  }
+  if (!applied.newest_delta) {
+    ++counters_.plan_corrections_ignored;
+    return;
+  }
+  // The motion model's last frames are world poses outside the map: they follow the newest keyframe.
+  for (auto* tracked : {&last_tracked_, &before_last_tracked_}) {
+    if (*tracked) (*tracked)->second = *applied.newest_delta * (*tracked)->second;
+  }
+  ++counters_.plan_corrections;
+  counters_.plan_keyframes_moved += applied.keyframes_moved;
+  spdlog::debug("plan correction: {} keyframes, {} points moved, {} priors", applied.keyframes_moved,
+                applied.points_moved, applied.priors_set);
 }
 
 bool VisualInertialSlam::needKeyFrame(double t, std::size_t inliers) const {
@@ -588,6 +616,9 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"points_in_map", map.mapPoints().size()},
           {"points_created", counters_.points_created},
           {"points_culled", counters_.points_culled},
+          {"plan_corrections", counters_.plan_corrections},
+          {"plan_corrections_ignored", counters_.plan_corrections_ignored},
+          {"plan_keyframes_moved", counters_.plan_keyframes_moved},
           {"inertial_initialized", inertial_initialized_},
           {"inertial_init_attempts", counters_.inertial_init_attempts},
           {"inertial_scale", counters_.inertial_scale},

@@ -129,6 +129,8 @@ class VisualInertialSlam {
   // the local map when it became a keyframe. Nothing for frames not tracked.
   // The message's stamps_ns are left to the caller.
   std::shared_ptr<MapViewMessage> takeMapView() { return std::exchange(map_view_, nullptr); }
+  // The plan integration's write-back (plan_correction.hpp); ignored when it is for another map.
+  void applyPlanCorrection(const PlanCorrectionMessage& correction);
   nlohmann::json statistics() const;
 
  private:
@@ -185,6 +187,7 @@ class VisualInertialSlam {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
     std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
+    std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
     double inertial_scale = 0.0;
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;  // tracking_s includes mapping_s
     std::string inertial_failure;

@@ -10,7 +10,10 @@
 // Output: poses are emitted at the end of the run from the final keyframe estimates (ORB-SLAM3's way of
 // writing a trajectory: each frame relative to its reference keyframe), in the plan frame when the
 // dataset has init_pose.tum (a yaw + translation that puts cam0 on it at its time; the SLAM world is
-// gravity-aligned already), else in the SLAM world frame. Frames the SLAM has no pose for (before its
+// gravity-aligned already), else in the SLAM world frame. The same anchor is also kept online, at every
+// keyframe past that time once the IMU is initialized, and published with the map views; when the plan
+// integration has corrected the map (topic plan_correction), that online anchor is kept at the end, since
+// the corrections already put the map on the plan and re-anchoring to the one init pose would undo them. Frames the SLAM has no pose for (before its
 // map, lost, or in a map given up) are dead-reckoned from the nearest keyframe of the final map. map.ply
 // holds the points, coloured by the camera that created them.
 #include <filesystem>
@@ -27,6 +30,9 @@
 namespace mvp {
 namespace {
 
+// A frame this close to init_pose.tum's time anchors the trajectory.
+constexpr double kAnchorTolerance_s = 0.5;
+
 class VisualInertialSlamModule : public Module {
  public:
   void configure(const ConfigNode& params) override {
@@ -36,7 +42,9 @@ class VisualInertialSlamModule : public Module {
     write_map_ = params.get<bool>("write_map", true);
   }
 
-  std::vector<PortSpec> inputs() const override { return {port<ImuMessage>("imu"), port<ImageMessage>("image")}; }
+  std::vector<PortSpec> inputs() const override {
+    return {port<ImuMessage>("imu"), port<ImageMessage>("image"), port<PlanCorrectionMessage>("plan_correction", true)};
+  }
   std::vector<PortSpec> outputs() const override {
     return {port<PoseMessage>("pose"), port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses")};
   }
@@ -58,6 +66,13 @@ class VisualInertialSlamModule : public Module {
   void process(const std::string& topic, const MessagePtr& message, Emitter& out) override {
     if (topic == "imu") {
       slam_->addImu(static_cast<const ImuMessage&>(*message).sample);
+    } else if (topic == "plan_correction") {
+      const auto& correction = static_cast<const PlanCorrectionMessage&>(*message);
+      slam_->applyPlanCorrection(correction);
+      // From now on the map is on the plan through the anchor the integration used.
+      if (online_anchor_ && online_anchor_->second == correction.map) online_anchor_->first = Pose4Dof::fromSE3(correction.T_plan_world);
+      ++plan_corrections_received_;
+      return;
     } else {
       addImage(static_cast<const ImageMessage&>(*message));
     }
@@ -133,13 +148,30 @@ class VisualInertialSlamModule : public Module {
       if (due) {
         slam_->processFrame(t_imu, it->second.images);
         tracked_index_.push_back(index);
-        if (std::shared_ptr<MapViewMessage> view = slam_->takeMapView()) {
+        std::shared_ptr<MapViewMessage> view = slam_->takeMapView();
+        if (view && view->keyframe) fixOnlineAnchor(it->second.t_cam);
+        if (view) {
           view->stamps_ns = it->second.stamps_ns;
+          view->plan_corrections_received = plan_corrections_received_;
+          if (online_anchor_ && online_anchor_->second == view->map) view->T_plan_world = online_anchor_->first.toSE3();
           out.emit("map_view", view);
         }
       }
       pending_.erase(it);
     }
+  }
+
+  // The anchor of the current map once it is inertial (before that its world is neither gravity-aligned
+  // nor metric) and past the anchoring time, from the current estimate of the frames at that time: it
+  // follows the inertial refinements until the plan integration's first correction, then stays.
+  void fixOnlineAnchor(double t_cam) {
+    if (!init_pose_ || t_cam < init_pose_->t || !slam_->inertialInitialized()) return;
+    if (online_anchor_ && (plan_corrections_received_ > 0 || online_anchor_->second != slam_->map().id())) return;
+    std::vector<std::optional<SE3>> poses(times_.size());
+    for (std::size_t k = 0; k < tracked_index_.size(); ++k) {
+      if (std::abs(times_[tracked_index_[k]] - init_pose_->t) <= kAnchorTolerance_s) poses[tracked_index_[k]] = slam_->framePose(k);
+    }
+    if (const std::optional<Pose4Dof> anchor = anchorCorrection(poses)) online_anchor_.emplace(*anchor, slam_->map().id());
   }
 
   // The 4-DoF correction that puts cam0 at the anchoring time on init_pose.tum.
@@ -150,7 +182,7 @@ class VisualInertialSlamModule : public Module {
       if (!poses[i]) continue;
       if (!nearest || std::abs(times_[i] - init_pose_->t) < std::abs(times_[*nearest] - init_pose_->t)) nearest = i;
     }
-    if (!nearest || std::abs(times_[*nearest] - init_pose_->t) > 0.5) return std::nullopt;
+    if (!nearest || std::abs(times_[*nearest] - init_pose_->t) > kAnchorTolerance_s) return std::nullopt;
     const SE3 T_world_cam0 = *poses[*nearest] * rig_->cameras.front().T_imu_cam;
     const Pose4Dof estimate = Pose4Dof::fromSE3(T_world_cam0);
     const Pose4Dof target = Pose4Dof::fromSE3(init_pose_->pose);
@@ -167,8 +199,12 @@ class VisualInertialSlamModule : public Module {
       if (poses[tracked_index_[k]]) ++propagated_;
     }
     fillBetweenTracked(&poses);
-    const std::optional<Pose4Dof> anchor = anchorCorrection(poses);
+    std::optional<Pose4Dof> anchor = anchorCorrection(poses);
     anchor_ = anchor ? "init_pose" : (init_pose_ ? "init_pose not reached: SLAM world frame" : "SLAM world frame");
+    if (online_anchor_ && online_anchor_->second == slam_->map().id() && slam_->statistics().value("plan_corrections", 0) > 0) {
+      anchor = online_anchor_->first;
+      anchor_ = "init_pose, fixed online (the plan integration corrected the map)";
+    }
     correction_ = anchor.value_or(Pose4Dof());
     const SE3 T_imu_body = rig_->T_body_imu.inverse();
     for (std::size_t i = 0; i < times_.size(); ++i) {
@@ -243,7 +279,9 @@ class VisualInertialSlamModule : public Module {
   std::vector<double> times_;               // camera clock, every frame in order
   std::vector<std::size_t> tracked_index_;  // the frames given to the SLAM, in its order
   Pose4Dof correction_;
+  std::optional<std::pair<Pose4Dof, std::uint64_t>> online_anchor_;  // and the map it is for
   std::string anchor_ = "none";
+  std::size_t plan_corrections_received_ = 0;
   std::size_t poses_ = 0, without_pose_ = 0, dropped_ = 0, propagated_ = 0;
 };
 

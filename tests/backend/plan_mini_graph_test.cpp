@@ -64,6 +64,25 @@ TEST(PlanMiniGraph, AligningTheDetectedWallCorrectsItsObservers) {
   }
 }
 
+// One wall fixes yaw and the across-wall position only: along the wall and vertically the window keeps
+// where the estimate had it (its shape), far from the origin too.
+TEST(PlanMiniGraph, AlongTheWallAndVerticallyTheKeyframesStay) {
+  MiniGraphProblem p = problem(false);
+  const SE3 far(Eigen::Matrix3d::Identity(), Eigen::Vector3d(40.0, 30.0, 2.0));
+  // A tilted body (roll and pitch of a hand-held rig), the world's yaw far from zero.
+  const SE3 tilt(Eigen::Matrix3d(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.08, Eigen::Vector3d::UnitY())), Eigen::Vector3d::Zero());
+  for (SE3& pose : p.poses) pose = far * pose * tilt;
+  for (WallObservationOf& o : p.observations) o.normal_body = tilt.rotation().transpose() * o.normal_body;
+  p.detected.distance += p.detected.normal().dot(far.translation());
+  p.plan.distance += p.plan.normal().dot(far.translation());
+  const MiniGraphResult r = alignToPlan(p, MiniGraphParams{});
+  for (const CorrectedTarget& t : r.targets) {
+    const Eigen::Vector3d shift = t.target.translation() - p.poses[t.keyframe].translation();
+    EXPECT_LT(std::abs(shift.x()), 0.2) << "keyframe " << t.keyframe;
+    EXPECT_LT(std::abs(shift.z()), 0.01) << "keyframe " << t.keyframe;
+  }
+}
+
 TEST(PlanMiniGraph, TheWindowIsCappedToTheMostRecentKeyframes) {
   MiniGraphParams params;
   params.max_window = 8;

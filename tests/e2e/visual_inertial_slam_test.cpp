@@ -1,6 +1,7 @@
 // End to end: the visual-inertial SLAM (configs/vio.yaml) on a short sequence of the demo site, rendered
 // once per test program, and on degraded copies of it (black frames, a camera missing, an IMU gap), plus
-// a start standing still for 10 s; and the SLAM with the wall module (configs/walls.yaml) on it.
+// a start standing still for 10 s; the SLAM with the wall module (configs/walls.yaml) on it, and the full
+// pipeline with the floor-plan integration (configs/full.yaml) against it without the plan.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -193,6 +194,29 @@ TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
   const eval::WallEvaluation& w = *e.walls;
   EXPECT_GE(w.detection.tp, 2u) << report.dump(1);
   EXPECT_GE(w.detection.precision(), 0.9) << report.dump(1);
+}
+
+// The full pipeline (configs/full.yaml) on the short sequence: a wall is matched to its right plan face and
+// the correction is written back. The sequence matches one wall, across which the estimate was already
+// within 6 cm, so the run must not get worse (a wrong or runaway correction would show here); the gain
+// on the 30 s demo and the replays is in benchmarks/results/plan_replays.md.
+TEST(PlanIntegration, CommitsARightMatchAndWritesItBackWithoutHarm) {
+  const std::string with_plan = test::scratchDir() + "/full", without = test::scratchDir() + "/no_plan";
+  const nlohmann::json report = runVio(shortSequence(), with_plan, {}, "full.yaml");
+  runVio(shortSequence(), without, {}, "ablations/no_plan.yaml");
+  const nlohmann::json& plan = report["modules"]["plan"];
+  EXPECT_GE(plan["committed"].get<std::size_t>(), 1u) << plan.dump(1);
+  EXPECT_GE(report["modules"]["slam"]["plan_corrections"].get<std::size_t>(), 1u);
+  eval::EvaluationRequest request;
+  request.dataset_dir = shortSequence();
+  request.run_dir = with_plan;
+  const eval::RunEvaluation e = eval::evaluateRun(request);
+  ASSERT_TRUE(e.walls.has_value());
+  EXPECT_GE(e.walls->matching.precision(), 0.9) << plan.dump(1);
+  const eval::TrajectoryEvaluation baseline = evaluate(shortSequence(), without);
+  EXPECT_GE(e.trajectory.coverage, 0.99);
+  EXPECT_LT(e.trajectory.ape_2d.rmse, baseline.ape_2d.rmse + 0.02) << plan.dump(1);
+  EXPECT_LT(e.trajectory.ape_3d.rmse, baseline.ape_3d.rmse + 0.02) << plan.dump(1);
 }
 
 }  // namespace

@@ -121,6 +121,28 @@ TEST(LocalInertialBundleAdjustment, TheWholeChainHoldsItsFirstPoseAndAPriorOnIts
   }
 }
 
+// Step 3 of the plan integration: a keyframe's stored plan target pulls it across its wall's normal.
+TEST(LocalInertialBundleAdjustment, APlanPriorPullsItsKeyframeAcrossTheWall) {
+  const auto shiftAcross = [](bool priors) {
+    Scene s;
+    const std::vector<KeyFrameId> window(s.keyframes.end() - 6, s.keyframes.end());
+    KeyFrame& kf = s.map.keyFrame(window.back());
+    const SE3 target(kf.T_world_imu.rotation(), kf.T_world_imu.translation() + Eigen::Vector3d(0.1, 0.0, 0.0));
+    kf.plan_prior = KeyFrame::PlanPrior{target, {Eigen::Vector3d::UnitX()}};
+    const double x_before = kf.T_world_imu.translation().x();
+    LocalBundleAdjustmentParams params;
+    params.plan_priors = priors;
+    const LocalBundleAdjustmentSummary summary = localInertialBundleAdjustment(s.map, window, s.rig, params);
+    EXPECT_EQ(summary.plan_priors, priors ? 1u : 0u);
+    return s.map.keyFrame(window.back()).T_world_imu.translation().x() - x_before;
+  };
+  // Hundreds of reprojections hold the pose (without the prior it moves a fraction of a mm with the
+  // pixel noise); the softer local-BA profile (sigma 1 cm across the wall) still pulls it towards the
+  // target, several times farther.
+  const double with_prior = shiftAcross(true), without = shiftAcross(false);
+  EXPECT_GT(with_prior - without, 5e-4);
+}
+
 TEST(LocalInertialBundleAdjustment, RefusesAWindowThatIsNotAnImuChain) {
   Scene s;
   EXPECT_THROW(localInertialBundleAdjustment(s.map, {}, s.rig, {}), Error);

@@ -10,15 +10,21 @@
 namespace mvp {
 namespace {
 
-TEST(WallsJson, WritesWhatTheEvaluationReads) {
-  WallTrackParams params;
-  params.confirm_fits = 2;
-  WallTracker tracker(params);
+// The wall y = 0 from x = 0 to 4, facing +y, fitted with 30 inliers.
+FittedWall wallAlongX() {
   FittedWall w;
   w.plane = VerticalPlane{M_PI / 2, 0.0};
   w.p0 = {0, 0};
   w.p1 = {4, 0};
   w.inliers.resize(30);
+  return w;
+}
+
+TEST(WallsJson, WritesWhatTheEvaluationReads) {
+  WallTrackParams params;
+  params.confirm_fits = 2;
+  WallTracker tracker(params);
+  const FittedWall w = wallAlongX();
   tracker.update(3, SE3(), {w});
   tracker.update(5, SE3(), {w});
   FittedWall other = w;
@@ -38,6 +44,26 @@ TEST(WallsJson, WritesWhatTheEvaluationReads) {
   EXPECT_NEAR(std::min(walls[0].face.p0.x(), walls[0].face.p1.x()), 0.0, 1e-12);
   EXPECT_FALSE(walls[0].plan_face.has_value());
   EXPECT_EQ(wallsJson(tracker.walls())["walls"][0]["observers"], nlohmann::json({3, 5}));
+}
+
+TEST(WallsJson, AMatchedWallCarriesItsPlanFace) {
+  WallTrackParams params;
+  params.confirm_fits = 1;
+  WallTracker tracker(params);
+  tracker.update(3, SE3(), {wallAlongX()});
+  WallMatchMessage match;
+  match.wall = tracker.walls().front().id;
+  match.p0 = {-1, 0.05};
+  match.p1 = {6, 0.05};
+  match.normal = {0, 1};
+  match.wall_class = "exterior";
+  const std::string path = test::scratchDir() + "/walls.json";
+  writeWallsJson(path, tracker.walls(), {{match.wall, match}});
+  const auto walls = eval::readWallFile(path, eval::WallFileKind::kDetected);
+  ASSERT_EQ(walls.size(), 1u);
+  ASSERT_TRUE(walls[0].plan_face.has_value());
+  EXPECT_NEAR(walls[0].plan_face->p1.x(), 6.0, 1e-12);
+  EXPECT_EQ(walls[0].plan_face->face_class, "exterior");
 }
 
 }  // namespace

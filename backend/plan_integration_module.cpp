@@ -1,0 +1,324 @@
+// Pipeline module `plan_integration` (paper Sec. III-D): folds every committed wall-to-plan association
+// into the SLAM's estimate as a bounded, persistent correction.
+//
+// It follows the SLAM's map through the keyframe map views (every keyframe's pose, the new keyframe's
+// covisible neighbours, the anchor T_plan_world once fixed) and reads the wall module's confirmed walls
+// (topic walls). Each wall not yet matched is put in the plan frame through the anchor and associated
+// with the plan's faces (floorplan/association.hpp: drift-aware gate, score, rejection cascade; the
+// travelled length from the keyframe path). An accepted match is committed:
+//   Step 1, alignToPlan: the local 4-DoF mini-graph gives corrected targets for the wall's observers;
+//   Step 2, propagateCorrection: the targets, with every earlier correction as a prior, over the adaptive
+//           window; the moved keyframes go back to the SLAM (topic plan_correction), which moves its
+//           keyframes, velocities and points (frontend/slam/plan_correction.hpp);
+//   Step 3: the targets and their wall normals travel with the correction and stay in the SLAM's
+//           keyframes as priors of its later inertial BAs.
+// The plan face goes to the wall module (topic wall_matches) for walls.json. Nothing happens without a
+// plan file in the dataset (reported as `plan: missing`), before the SLAM has anchored its map to the
+// plan, or on a map started after the anchored one (its frame is not the plan's).
+//
+// Keys: plan (file in the dataset folder, default floorplan.png), association {..}
+// (association_params.hpp), mini_graph {..}, propagation {..} (plan_mini_graph.hpp,
+// plan_propagation.hpp), propagate (false: Step 1's targets are written back alone; the no_propagation
+// ablation), min_observers (keyframes that measured a wall before it is associated), max_turn_deg (a
+// match whose Step 1 turns a keyframe more than this, or moves it farther than the association's gate,
+// is not committed).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+#include <spdlog/spdlog.h>
+
+#include "backend/plan_mini_graph.hpp"
+#include "backend/plan_propagation.hpp"
+#include "core/error.hpp"
+#include "core/geometry/pose4dof.hpp"
+#include "core/pipeline/messages.hpp"
+#include "core/pipeline/module.hpp"
+#include "core/pipeline/plan_correction_deltas.hpp"
+#include "floorplan/association.hpp"
+#include "floorplan/drift_tracker.hpp"
+#include "floorplan/floor_plan_loader.hpp"
+
+namespace mvp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Eigen::Vector3d horizontal(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0.0}; }
+
+class PlanIntegrationModule : public Module {
+ public:
+  void configure(const ConfigNode& params) override {
+    plan_file_ = params.get<std::string>("plan", "floorplan.png");
+    if (plan_file_.empty() || std::filesystem::path(plan_file_).is_absolute()) {
+      params.fail("plan", "must be a file name in the dataset folder, got '" + plan_file_ + "'");
+    }
+    association_ = AssociationParams::fromConfig(params.child("association", true));
+    mini_graph_ = MiniGraphParams::fromConfig(params.child("mini_graph", true));
+    propagation_ = PropagationParams::fromConfig(params.child("propagation", true));
+    propagate_ = params.get<bool>("propagate", true);
+    min_observers_ = params.getInRange<int>("min_observers", 3, 1, 100000);
+    max_turn_deg_ = params.getInRange<double>("max_turn_deg", 5.0, 0.0, 180.0);
+    drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
+  }
+
+  std::vector<PortSpec> inputs() const override { return {port<MapViewMessage>("map_view"), port<WallsMessage>("walls")}; }
+  std::vector<PortSpec> outputs() const override {
+    return {port<PlanCorrectionMessage>("plan_correction"), port<WallMatchMessage>("wall_matches")};
+  }
+
+  void start(const RunContext& context) override {
+    const std::filesystem::path path = std::filesystem::path(context.dataset_dir) / plan_file_;
+    if (!std::filesystem::exists(path)) {
+      spdlog::warn("plan_integration: no plan {} in the dataset: the run goes without the plan", path.string());
+      return;
+    }
+    associator_.emplace(association_, loadFloorPlan(path.string()).faces);
+  }
+
+  void process(const std::string& topic, const MessagePtr& message, Emitter& out) override {
+    const auto started = Clock::now();
+    if (topic == "map_view") {
+      follow(static_cast<const MapViewMessage&>(*message));
+    } else {
+      associate(static_cast<const WallsMessage&>(*message), out);
+    }
+    time_s_ += secondsSince(started);
+  }
+
+  nlohmann::json report() const override {
+    nlohmann::json outcomes = nlohmann::json::object();
+    for (const auto& [outcome, count] : outcomes_) outcomes[outcome] = count;
+    return {{"plan", associator_ ? plan_file_ : std::string("missing")},
+            {"plan_faces", associator_ ? associator_->faces().size() : 0},
+            {"walls_before_anchor", walls_before_anchor_},
+            {"associations", outcomes},
+            {"committed", committed_.size()},
+            {"corrections", corrections_},
+            {"keyframes_moved", keyframes_moved_},
+            {"max_correction_m", max_shift_m_},
+            {"propagate", propagate_},
+            {"time_s", time_s_}};
+  }
+
+ private:
+  void follow(const MapViewMessage& view) {
+    if (!view.keyframe) return;
+    if (!map_ || view.map != *map_) {
+      map_ = view.map;  // a new map: its own frame, nothing of the old one carries over
+      poses_.clear();
+      covisibility_.clear();
+      stored_.clear();
+      committed_.clear();
+      drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
+      last_position_.reset();
+    }
+    if (view.plan_corrections_received > sent_.size()) {
+      throw Error(name(), "map_view", "the SLAM received more plan corrections than this module sent");
+    }
+    if (sent_.empty()) anchor_ = view.T_plan_world;  // after the first correction the frame stays
+    poses_.clear();
+    std::vector<std::uint64_t> ids;
+    for (const auto& [id, pose] : view.keyframe_poses) {
+      poses_[id] = pose;
+      ids.push_back(id);
+    }
+    // Threaded, the view may have been made before the SLAM applied our latest corrections.
+    for (std::size_t k = view.plan_corrections_received; k < sent_.size(); ++k) {
+      for (const auto& [id, delta] : keyframeDeltas(*sent_[k], ids)) poses_[id] = delta * poses_[id];
+    }
+    for (const std::uint64_t other : view.covisible) covisibility_.insert(std::minmax(other, *view.keyframe));
+    const Eigen::Vector3d position = view.T_world_keyframe.translation();
+    if (last_position_) drift_.addTravel((position - *last_position_).head<2>().norm());
+    last_position_ = position;
+  }
+
+  void associate(const WallsMessage& walls, Emitter& out) {
+    if (!associator_ || !map_ || walls.map != *map_) return;
+    if (!anchor_) {
+      walls_before_anchor_ += walls.walls.size();
+      return;
+    }
+    for (const ConfirmedWall& wall : walls.walls) {
+      if (committed_.count(wall.id) || static_cast<int>(wall.measurements.size()) < min_observers_) continue;
+      const DetectedWall detected = inPlanFrame(wall);
+      const AssociationResult result = associator_->associate(detected, drift_.lengthSince(detected.normal));
+      ++outcomes_[toString(result.outcome)];
+      if (!result.accepted()) continue;
+      const WallFace& face = associator_->faces()[*result.face_index];
+      if (commit(wall, face, result.gate_m, walls.t, out)) {
+        committed_.insert(wall.id);
+        if (face.wall_class == WallClass::Exterior) drift_.acceptExterior(face.normal);
+        emitMatch(wall.id, face, walls.t, out);
+      }
+    }
+  }
+
+  DetectedWall inPlanFrame(const ConfirmedWall& wall) const {
+    const auto toPlan = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d((*anchor_ * horizontal(p)).head<2>()); };
+    DetectedWall detected;
+    detected.id = wall.id;
+    detected.p0 = toPlan(wall.p0);
+    detected.p1 = toPlan(wall.p1);
+    detected.normal = (anchor_->rotation() * wall.normal).head<2>().normalized();
+    return detected;
+  }
+
+  // Steps 1 and 2 for one accepted match; false when the wall's observers are no longer in the map.
+  bool commit(const ConfirmedWall& wall, const WallFace& face, double gate_m, double t, Emitter& out) {
+    std::vector<std::uint64_t> ids;
+    std::map<std::uint64_t, std::size_t> index;
+    MiniGraphProblem problem;
+    for (const auto& [id, pose] : poses_) {
+      index[id] = ids.size();
+      ids.push_back(id);
+      problem.poses.push_back(*anchor_ * pose);
+    }
+    for (const WallMeasurementView& m : wall.measurements) {
+      const auto it = index.find(m.keyframe);
+      if (it != index.end()) problem.observations.push_back({it->second, m.normal_body, m.distance_body});
+    }
+    if (problem.observations.empty()) return false;
+    for (const auto& [a, b] : covisibility_) {
+      if (index.count(a) && index.count(b)) problem.covisibility.emplace_back(index[a], index[b]);
+    }
+    const DetectedWall detected = inPlanFrame(wall);
+    problem.detected = VerticalPlane::throughPoint(horizontal(detected.normal), horizontal(0.5 * (detected.p0 + detected.p1)));
+    problem.plan = VerticalPlane::throughPoint(horizontal(face.normal), horizontal(face.p0));
+    problem.earlier_correction = !stored_.empty();
+    const MiniGraphResult aligned = alignToPlan(problem, mini_graph_);
+    if (!bounded(aligned, problem.poses, gate_m)) {
+      ++outcomes_["correction_too_large"];
+      return false;
+    }
+    spdlog::trace("plan integration: wall {} at ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f}), face {} ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f})",
+                  wall.id, detected.p0.x(), detected.p0.y(), detected.p1.x(), detected.p1.y(), detected.normal.x(), detected.normal.y(),
+                  face.id, face.p0.x(), face.p0.y(), face.p1.x(), face.p1.y(), face.normal.x(), face.normal.y());
+    spdlog::trace("  cost {:.3g} -> {:.3g}, detected az {:.3f} d {:.3f} -> az {:.3f} d {:.3f}, plan az {:.3f} d {:.3f}", aligned.initial_cost, aligned.final_cost,
+                  problem.detected.azimuth, problem.detected.distance, aligned.detected.azimuth, aligned.detected.distance, problem.plan.azimuth, problem.plan.distance);
+    if (!bounded(aligned, problem.poses, gate_m)) {
+      ++outcomes_["correction_too_large"];
+      return false;
+    }
+    spdlog::trace("plan integration: wall {} at ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f}), face {} ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f})",
+                  wall.id, detected.p0.x(), detected.p0.y(), detected.p1.x(), detected.p1.y(), detected.normal.x(), detected.normal.y(),
+                  face.id, face.p0.x(), face.p0.y(), face.p1.x(), face.p1.y(), face.normal.x(), face.normal.y());
+    spdlog::trace("  cost {:.3g} -> {:.3g}, detected az {:.3f} d {:.3f} -> az {:.3f} d {:.3f}, plan az {:.3f} d {:.3f}", aligned.initial_cost, aligned.final_cost,
+                  problem.detected.azimuth, problem.detected.distance, aligned.detected.azimuth, aligned.detected.distance, problem.plan.azimuth, problem.plan.distance);
+    for (const WallObservationOf& o : problem.observations) {
+      const Eigen::Vector3d n_w = problem.poses[o.keyframe].rotation() * o.normal_body;
+      spdlog::trace("  obs kf {}: n_w ({:.3f} {:.3f} {:.3f}) d_w {:.3f}", ids[o.keyframe], n_w.x(), n_w.y(), n_w.z(), o.distance_body + n_w.dot(problem.poses[o.keyframe].translation()));
+    }
+    for (const CorrectedTarget& target : aligned.targets) {
+      const Eigen::Vector3d shift = target.target.translation() - problem.poses[target.keyframe].translation();
+      spdlog::trace("  target kf {}: shift ({:.3f} {:.3f} {:.3f})", ids[target.keyframe], shift.x(), shift.y(), shift.z());
+    }
+
+    std::vector<SE3> corrected = problem.poses;
+    std::size_t first_moved = corrected.size();
+    if (propagate_) {
+      PropagationProblem propagation{problem.poses, problem.covisibility, aligned.targets, {}};
+      for (const auto& [id, stored] : stored_) {
+        if (index.count(id)) propagation.previous.push_back({index[id], stored.target, stored.wall_normals});
+      }
+      const PropagationResult propagated = propagateCorrection(propagation, propagation_);
+      corrected = propagated.poses;
+      first_moved = propagated.window_begin;
+    } else {
+      for (const CorrectedTarget& target : aligned.targets) {
+        corrected[target.keyframe] = target.target;
+        first_moved = std::min(first_moved, target.keyframe);
+      }
+    }
+
+    auto correction = std::make_shared<PlanCorrectionMessage>();
+    correction->t = t;
+    correction->map = *map_;
+    correction->T_plan_world = *anchor_;
+    const SE3 T_world_plan = anchor_->inverse();
+    for (std::size_t k = first_moved; k < ids.size(); ++k) {
+      if (!propagate_ && !std::any_of(aligned.targets.begin(), aligned.targets.end(),
+                                      [&](const CorrectedTarget& c) { return c.keyframe == k; })) {
+        continue;
+      }
+      correction->keyframes.push_back({ids[k], poses_[ids[k]], T_world_plan * corrected[k]});
+      max_shift_m_ = std::max(max_shift_m_, (corrected[k].translation() - problem.poses[k].translation()).norm());
+    }
+    for (const CorrectedTarget& target : aligned.targets) {
+      const std::uint64_t id = ids[target.keyframe];
+      correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal}});
+      StoredCorrection& stored = stored_[id];
+      stored.keyframe = target.keyframe;
+      stored.target = target.target;
+      const bool repeated = std::any_of(stored.wall_normals.begin(), stored.wall_normals.end(), [&](const Eigen::Vector3d& n) {
+        return std::abs(n.dot(target.wall_normal)) >= propagation_.parallel_dot;
+      });
+      if (!repeated) stored.wall_normals.push_back(target.wall_normal);
+    }
+    for (const auto& [id, delta] : keyframeDeltas(*correction, ids)) poses_[id] = delta * poses_[id];
+    ++corrections_;
+    keyframes_moved_ += correction->keyframes.size();
+    spdlog::debug("plan integration: wall {} -> face {} ({}), {} targets, {} keyframes moved", wall.id, face.id,
+                  toString(face.wall_class), aligned.targets.size(), correction->keyframes.size());
+    sent_.push_back(correction);
+    out.emit("plan_correction", correction);
+    return true;
+  }
+
+  // A match moves its observers at most by what the association's gate allowed and turns them by at most
+  // max_turn_deg: a bigger correction means the match is wrong (or the wall a different one), and the
+  // paper's corrections are bounded.
+  bool bounded(const MiniGraphResult& aligned, const std::vector<SE3>& poses, double gate_m) const {
+    for (const CorrectedTarget& target : aligned.targets) {
+      const SE3& before = poses[target.keyframe];
+      if ((target.target.translation() - before.translation()).norm() > gate_m) return false;
+      const double turn = std::abs(std::remainder(yawOf(target.target.quaternion()) - yawOf(before.quaternion()), 2 * M_PI));
+      if (turn > max_turn_deg_ * M_PI / 180.0) return false;
+    }
+    return true;
+  }
+
+  void emitMatch(int wall, const WallFace& face, double t, Emitter& out) const {
+    auto match = std::make_shared<WallMatchMessage>();
+    match->t = t;
+    match->wall = wall;
+    match->p0 = face.p0;
+    match->p1 = face.p1;
+    match->normal = face.normal;
+    match->wall_class = toString(face.wall_class);
+    out.emit("wall_matches", match);
+  }
+
+  std::string plan_file_;
+  AssociationParams association_;
+  MiniGraphParams mini_graph_;
+  PropagationParams propagation_;
+  bool propagate_ = true;
+  int min_observers_ = 3;
+  double max_turn_deg_ = 5.0;
+
+  std::optional<WallAssociator> associator_;
+  std::optional<std::uint64_t> map_;
+  std::optional<SE3> anchor_;  // T_plan_world of map_
+  std::map<std::uint64_t, SE3> poses_;  // keyframe -> T_world_imu, as last published and corrected since
+  std::set<std::pair<std::uint64_t, std::uint64_t>> covisibility_;
+  std::map<std::uint64_t, StoredCorrection> stored_;  // keyframe -> its correction (plan frame; index refreshed per use)
+  std::set<int> committed_;  // wall ids already matched
+  std::vector<std::shared_ptr<const PlanCorrectionMessage>> sent_;  // every correction, in order
+  DriftTracker drift_;
+  std::optional<Eigen::Vector3d> last_position_;
+
+  std::map<std::string, std::size_t> outcomes_;
+  std::size_t walls_before_anchor_ = 0, corrections_ = 0, keyframes_moved_ = 0;
+  double max_shift_m_ = 0.0, time_s_ = 0.0;
+};
+
+}  // namespace
+
+MVP_REGISTER_MODULE(PlanIntegrationModule, "plan_integration");
+
+}  // namespace mvp

@@ -1,0 +1,18 @@
+# Floor-plan integration (issue 11's numbers): the full pipeline against the same pipeline without the
+# plan, on the three replays of real Hilti trajectories and the floor_UG1 tour, each clipped to its
+# first `clip_s` seconds. Needs ../shared/data to render them.
+#   python3 scripts/plan_benchmark.py [--configs full,no_plan,no_propagation,...]
+description: floor-plan integration on the replays and the floor_UG1 tour
+scenarios:
+  - floor_1-2025-05-05
+  - floor_2-2025-05-05
+  - floor_2-2025-10-28
+  - tour_floor_UG1
+clip_s: 120
+configs:
+  full: ../../configs/full.yaml
+  no_plan: ../../configs/ablations/no_plan.yaml
+  no_propagation: ../../configs/ablations/no_propagation.yaml
+  no_persistence: ../../configs/ablations/no_persistence.yaml
+  isotropic_prior: ../../configs/ablations/isotropic_prior.yaml
+  no_drift_gate: ../../configs/ablations/no_drift_gate.yaml

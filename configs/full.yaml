@@ -1,0 +1,16 @@
+# MVP-SLAM (the paper's system, Localization mode): the multi-camera visual-inertial SLAM anchored to the
+# plan at init_pose.tum, semantic wall detection, and the multi-stage floor-plan integration (Sec. III-D):
+# every committed wall-to-plan association is aligned (Step 1), propagated and written back (Step 2) and
+# kept as a prior of later inertial BAs (Step 3). Paper defaults throughout (docs/parameters.md).
+description: MVP-SLAM, the full pipeline (SLAM + walls + floor-plan integration)
+base: walls.yaml
+modules:
+  - name: plan
+    type: plan_integration
+    params:
+      plan: floorplan.png
+      association: {}   # the paper's association parameters (association_params.hpp)
+      mini_graph: {}    # Step 1 edge sigmas (plan_mini_graph.hpp)
+      propagation: {}   # Step 2 window and the propagation prior profile (tau 1, lambda_r 1e3)
+      propagate: true
+      min_observers: 3

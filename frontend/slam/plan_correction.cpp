@@ -1,0 +1,67 @@
+#include "frontend/slam/plan_correction.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "core/pipeline/plan_correction_deltas.hpp"
+
+namespace mvp {
+namespace {
+
+// |n_a . n_b| above this: the same wall direction (the association's parallel test).
+constexpr double kParallelDot = 0.9;
+
+void mergePrior(KeyFrame& keyframe, const PlanPriorTarget& prior) {
+  std::vector<Eigen::Vector3d> normals = prior.normals;
+  if (keyframe.plan_prior) {
+    for (const Eigen::Vector3d& old : keyframe.plan_prior->normals) {
+      bool repeated = false;
+      for (const Eigen::Vector3d& n : prior.normals) repeated = repeated || std::abs(n.dot(old)) >= kParallelDot;
+      if (!repeated) normals.push_back(old);
+    }
+  }
+  keyframe.plan_prior = KeyFrame::PlanPrior{prior.target, normals};
+}
+
+}  // namespace
+
+PlanCorrectionSummary applyPlanCorrection(Map& map, const PlanCorrectionMessage& correction) {
+  PlanCorrectionSummary summary;
+  if (correction.map != map.id() || correction.keyframes.empty()) return summary;
+  std::vector<KeyFrameId> ids;
+  for (const auto& [id, unused] : map.keyFrames()) ids.push_back(id);
+  const std::map<KeyFrameId, SE3> applied = keyframeDeltas(correction, ids);
+  for (const auto& [id, delta] : applied) {
+    KeyFrame& kf = map.keyFrame(id);
+    kf.T_world_imu = delta * kf.T_world_imu;
+    kf.velocity = delta.rotation() * kf.velocity;
+  }
+  summary.keyframes_moved = applied.size();
+  if (applied.empty()) return summary;
+  summary.newest_delta = applied.rbegin()->second;
+
+  for (const auto& [id, unused] : map.mapPoints()) {
+    MapPoint& point = map.mapPoint(id);
+    const SE3* delta = nullptr;
+    KeyFrameId newest = 0;
+    for (const Observation& o : point.observations) {
+      const auto it = applied.find(o.keyframe);
+      if (it != applied.end() && (!delta || o.keyframe > newest)) {
+        delta = &it->second;
+        newest = o.keyframe;
+      }
+    }
+    if (!delta) continue;
+    point.position = *delta * point.position;
+    point.normal = delta->rotation() * point.normal;
+    ++summary.points_moved;
+  }
+  for (const PlanPriorTarget& prior : correction.priors) {
+    if (!map.hasKeyFrame(prior.keyframe)) continue;
+    mergePrior(map.keyFrame(prior.keyframe), prior);
+    ++summary.priors_set;
+  }
+  return summary;
+}
+
+}  // namespace mvp

@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""The floor-plan integration benchmark: every config of a suite (the full pipeline, its no-plan baseline
+and the ablations) on every scenario, clipped, threaded as shipped; Localization (2D, plan frame) and SLAM
+(3D, aligned) APE, Hilti scores, coverage, wall matching, corrections and speed. Writes a JSON and a
+markdown table; finished runs are kept, so an interrupted benchmark resumes.
+
+  python3 scripts/plan_benchmark.py [--suite benchmarks/suites/plan_replays.yaml] [--configs full,no_plan]
+      [--scenarios a,b] [--build build] [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/plan_replays]
+"""
+import argparse
+import json
+import pathlib
+import sys
+
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
+
+
+def run_and_score(binary, config, data, run_dir, clip_s):
+    if not (run_dir / "report.json").exists():
+        run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress",
+             "--set", f"modules.source.params.duration_s={clip_s}"])
+        run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])
+    report = json.loads((run_dir / "report.json").read_text())
+    run_json = json.loads((run_dir / "run.json").read_text())
+    plan = run_json["modules"].get("plan", {})
+    matching = report.get("wall_matching", {})
+    return {"coverage": report["coverage"], "ape_2d_rmse_m": report["ape_2d_rmse_m"],
+            "ape_3d_rmse_m": report["ape_3d_rmse_m"], "score_localization": report["score_localization"],
+            "score_slam": report["score_slam"], "matching_precision": matching.get("precision"),
+            "matching_recall": matching.get("recall"), "committed": plan.get("committed", 0),
+            "keyframes_moved": plan.get("keyframes_moved", 0), "plan_time_s": plan.get("time_s", 0.0),
+            "realtime_factor": run_json["realtime_factor"], "maps": run_json.get("maps")}
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default=str(ROOT / "benchmarks/suites/plan_replays.yaml"))
+    parser.add_argument("--configs", default="", help="comma-separated subset of the suite's configs")
+    parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
+    parser.add_argument("--build", default=str(ROOT / "build"))
+    parser.add_argument("--cache", default=DEFAULT_CACHE)
+    parser.add_argument("--out", default=str(ROOT / "benchmarks/results/plan_replays"))
+    args = parser.parse_args()
+
+    suite_path = pathlib.Path(args.suite).resolve()
+    suite, scenarios = load_suite(suite_path, args.scenarios)
+    configs = {name: (suite_path.parent / path).resolve() for name, path in suite["configs"].items()
+               if not args.configs or name in args.configs.split(",")}
+    binary = pathlib.Path(args.build) / "bin" / "mvp_slam"
+    cache = pathlib.Path(args.cache)
+
+    rows = []
+    for scenario in scenarios:
+        data = dataset(binary, cache, scenario)
+        for name, config in configs.items():
+            run_dir = cache / "runs" / f"{scenario}__plan_{name}_{suite['clip_s']}s"
+            rows.append({"scenario": scenario, "config": name, **run_and_score(binary, config, data, run_dir, suite["clip_s"])})
+
+    summary = {name: {key: mean([r[key] for r in rows if r["config"] == name])
+                      for key in ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")}
+               for name in configs}
+    result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "runs": rows, "mean": summary}
+    out = pathlib.Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
+
+    def fmt(value, digits=3):
+        return "-" if value is None else f"{value:.{digits}f}"
+
+    lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, threaded (as shipped), one run each:", "",
+             "| scenario | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['scenario']} | {r['config']} | {100 * r['coverage']:.1f} % | {fmt(r['ape_2d_rmse_m'])} | "
+                     f"{fmt(r['score_localization'], 1)} | {fmt(r['ape_3d_rmse_m'])} | {fmt(r['score_slam'], 1)} | "
+                     f"{fmt(r['matching_precision'], 2)} / {fmt(r['matching_recall'], 2)} | {r['committed']} | "
+                     f"{r['keyframes_moved']} | {r['realtime_factor']:.2f} |")
+    lines += ["", "Mean over the scenarios:", "", "| config | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score |",
+              "|---|---:|---:|---:|---:|"]
+    for name, s in summary.items():
+        lines.append(f"| {name} | {fmt(s['ape_2d_rmse_m'])} | {fmt(s['score_localization'], 1)} | {fmt(s['ape_3d_rmse_m'])} | "
+                     f"{fmt(s['score_slam'], 1)} |")
+    out.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

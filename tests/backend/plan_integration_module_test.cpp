@@ -1,0 +1,191 @@
+// The `plan_integration` pipeline module driven by hand-made messages: a 10 x 6 m room on a raster plan,
+// a walk along its south wall whose estimate drifts away from the wall, and the wall module's confirmed
+// wall as each keyframe measured it from where it truly was. The committed association must move the
+// drifted keyframes back onto the plan and hand the plan face to the wall module.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/config/config.hpp"
+#include "core/pipeline/messages.hpp"
+#include "core/pipeline/module.hpp"
+#include "core/pipeline/plan_correction_deltas.hpp"
+#include "tests/support/shared_data.hpp"
+
+namespace mvp {
+namespace {
+
+constexpr int kKeyframes = 30;
+constexpr double kWallY = 0.5;  // the south wall's inner face (plan frame)
+
+struct Collector : Emitter {
+  void emit(const std::string& topic, MessagePtr message) override { sent[topic].push_back(message); }
+  std::map<std::string, std::vector<MessagePtr>> sent;
+};
+
+SE3 truePose(int k) { return SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1.5 + 0.25 * k, 2.0, 1.3)); }
+// Drift across the wall growing from nothing at the first keyframe (the plan anchor) to 0.3 m.
+SE3 driftedPose(int k) {
+  return SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.3 * k / (kKeyframes - 1), 0.0)) * truePose(k);
+}
+
+class PlanIntegrationModuleTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::scratchDir();
+    std::filesystem::create_directories(dir_ + "/dataset");
+    // 11 x 7 m at 1 cm per pixel; walls 0.2 m thick around the room [0.5, 10.5] x [0.5, 6.5].
+    cv::Mat plan(700, 1100, CV_8U, cv::Scalar(255));
+    cv::rectangle(plan, cv::Rect(30, 30, 1040, 640), cv::Scalar(0), cv::FILLED);
+    cv::rectangle(plan, cv::Rect(50, 50, 1000, 600), cv::Scalar(255), cv::FILLED);
+    cv::imwrite(dir_ + "/dataset/floorplan.png", plan);
+  }
+
+  std::unique_ptr<Module> make(const std::string& params = "{}") {
+    std::unique_ptr<Module> module = ModuleRegistry::instance().create("plan_integration", "module");
+    config_ = std::make_unique<Config>(Config::fromString(params, dir_ + "/plan.yaml"));
+    module->configure(config_->root());
+    RunContext context;
+    context.dataset_dir = dir_ + "/dataset";
+    context.output_dir = dir_;
+    module->start(context);
+    return module;
+  }
+
+  // Keyframe views of the drifted walk, each with every keyframe so far and its two predecessors as
+  // covisible; anchored unless `anchored` is false.
+  void walk(Module& module, Collector& out, bool anchored = true) {
+    for (int k = 0; k < kKeyframes; ++k) {
+      auto view = std::make_shared<MapViewMessage>();
+      view->t = 0.5 * k;
+      view->map = 1;
+      view->inertial = true;
+      view->keyframe = static_cast<std::uint64_t>(k);
+      view->T_world_imu = view->T_world_keyframe = driftedPose(k);
+      for (int j = 0; j <= k; ++j) view->keyframe_poses.emplace_back(j, driftedPose(j));
+      for (int j = std::max(0, k - 2); j < k; ++j) view->covisible.push_back(static_cast<std::uint64_t>(j));
+      if (anchored) view->T_plan_world = SE3();
+      module.process("map_view", view, out);
+    }
+  }
+
+  // The wall as the SLAM's world has it (through the drifted poses of its observers, keyframes 15-29),
+  // each observer's measurement taken from its true pose.
+  std::shared_ptr<WallsMessage> southWall() const {
+    auto walls = std::make_shared<WallsMessage>();
+    walls->t = 0.5 * (kKeyframes - 1);
+    walls->map = 1;
+    walls->keyframe = kKeyframes - 1;
+    ConfirmedWall wall;
+    wall.id = 7;
+    wall.normal = Eigen::Vector3d::UnitY();
+    const double drift = driftedPose(22).translation().y() - truePose(22).translation().y();
+    wall.distance = kWallY + drift;
+    wall.p0 = {truePose(15).translation().x(), wall.distance};
+    wall.p1 = {truePose(kKeyframes - 1).translation().x(), wall.distance};
+    for (int k = 15; k < kKeyframes; ++k) {
+      wall.measurements.push_back({static_cast<std::uint64_t>(k), Eigen::Vector3d::UnitY(), kWallY - truePose(k).translation().y()});
+    }
+    walls->walls.push_back(wall);
+    return walls;
+  }
+
+  std::string dir_;
+  std::unique_ptr<Config> config_;
+};
+
+TEST_F(PlanIntegrationModuleTest, ACommittedMatchMovesTheDriftedKeyframesOntoThePlan) {
+  std::unique_ptr<Module> module = make();
+  Collector out;
+  walk(*module, out);
+  module->process("walls", southWall(), out);
+
+  ASSERT_EQ(out.sent["plan_correction"].size(), 1u);
+  ASSERT_EQ(out.sent["wall_matches"].size(), 1u);
+  const auto& match = static_cast<const WallMatchMessage&>(*out.sent["wall_matches"].front());
+  EXPECT_EQ(match.wall, 7);
+  EXPECT_NEAR(match.p0.y(), kWallY, 0.02);
+  EXPECT_NEAR(match.normal.y(), 1.0, 1e-6);
+
+  const auto& correction = static_cast<const PlanCorrectionMessage&>(*out.sent["plan_correction"].front());
+  EXPECT_EQ(correction.map, 1u);
+  EXPECT_FALSE(correction.priors.empty());
+  std::vector<std::uint64_t> ids;
+  for (int k = 0; k < kKeyframes; ++k) ids.push_back(static_cast<std::uint64_t>(k));
+  const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, ids);
+  for (int k = 15; k < kKeyframes; ++k) {
+    ASSERT_TRUE(deltas.count(k)) << "observer " << k << " not moved";
+    const SE3 corrected = deltas.at(k) * driftedPose(k);
+    const double before = std::abs(driftedPose(k).translation().y() - truePose(k).translation().y());
+    const double after = std::abs(corrected.translation().y() - truePose(k).translation().y());
+    // The relative edges keep the estimate's shape, whose drift ramps along the walk: a few cm remain at
+    // the window's ends.
+    EXPECT_LT(after, 0.06) << "keyframe " << k << " was " << before << " m off the wall";
+    EXPECT_LT(after, 0.35 * before) << "keyframe " << k;
+    // Along the wall and vertically the keyframes stay where the estimate had them.
+    EXPECT_NEAR(corrected.translation().x(), driftedPose(k).translation().x(), 0.02) << "keyframe " << k;
+    EXPECT_NEAR(corrected.translation().z(), driftedPose(k).translation().z(), 0.02) << "keyframe " << k;
+  }
+  const nlohmann::json report = module->report();
+  EXPECT_EQ(report["committed"], 1);
+  EXPECT_EQ(report["associations"]["accepted"], 1);
+
+  // A committed wall is not associated again.
+  module->process("walls", southWall(), out);
+  EXPECT_EQ(out.sent["plan_correction"].size(), 1u);
+}
+
+TEST_F(PlanIntegrationModuleTest, NothingIsCorrectedBeforeTheMapIsAnchoredOrForAnotherMap) {
+  std::unique_ptr<Module> module = make();
+  Collector out;
+  walk(*module, out, /*anchored=*/false);
+  module->process("walls", southWall(), out);
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+  EXPECT_EQ(module->report()["walls_before_anchor"], 1);
+
+  walk(*module, out);
+  auto other_map = southWall();
+  const_cast<WallsMessage&>(*other_map).map = 2;
+  module->process("walls", other_map, out);
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+}
+
+TEST_F(PlanIntegrationModuleTest, AWallWithTooFewObserversWaits) {
+  std::unique_ptr<Module> module = make("{min_observers: 20}");
+  Collector out;
+  walk(*module, out);
+  module->process("walls", southWall(), out);  // 15 observers
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+}
+
+TEST_F(PlanIntegrationModuleTest, WithoutAPlanTheRunGoesOnUncorrected) {
+  std::filesystem::remove(dir_ + "/dataset/floorplan.png");
+  std::unique_ptr<Module> module = make();
+  Collector out;
+  walk(*module, out);
+  module->process("walls", southWall(), out);
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+  EXPECT_EQ(module->report()["plan"], "missing");
+}
+
+TEST_F(PlanIntegrationModuleTest, WithoutPropagationOnlyTheTargetsAreWrittenBack) {
+  std::unique_ptr<Module> module = make("{propagate: false}");
+  Collector out;
+  walk(*module, out);
+  module->process("walls", southWall(), out);
+  ASSERT_EQ(out.sent["plan_correction"].size(), 1u);
+  const auto& correction = static_cast<const PlanCorrectionMessage&>(*out.sent["plan_correction"].front());
+  EXPECT_EQ(correction.keyframes.size(), correction.priors.size());
+}
+
+TEST_F(PlanIntegrationModuleTest, BadParametersAreErrors) {
+  EXPECT_THROW(make("{plan: /etc/floorplan.png}"), Error);
+  EXPECT_THROW(make("{min_observers: 0}"), Error);
+}
+
+}  // namespace
+}  // namespace mvp

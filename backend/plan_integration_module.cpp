@@ -19,9 +19,11 @@
 // Keys: plan (file in the dataset folder, default floorplan.png), association {..}
 // (association_params.hpp), mini_graph {..}, propagation {..} (plan_mini_graph.hpp,
 // plan_propagation.hpp), propagate (false: Step 1's targets are written back alone; the no_propagation
-// ablation), min_observers (keyframes that measured a wall before it is associated), max_turn_deg (a
-// match whose Step 1 turns a keyframe more than this, or moves it farther than the association's gate,
-// is not committed).
+// ablation), min_observers (keyframes that measured a wall before it is associated), min_overlap (the
+// accepted face must hold at least this fraction of the detected extent), max_turn_deg (a match whose
+// Step 1 turns a keyframe more than this, or moves it farther than the association's gate, is not
+// committed), max_disagreement_m (nor one whose targets Step 2, holding the earlier corrections, leaves
+// farther than this across their wall).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -62,7 +64,9 @@ class PlanIntegrationModule : public Module {
     propagation_ = PropagationParams::fromConfig(params.child("propagation", true));
     propagate_ = params.get<bool>("propagate", true);
     min_observers_ = params.getInRange<int>("min_observers", 3, 1, 100000);
-    max_turn_deg_ = params.getInRange<double>("max_turn_deg", 5.0, 0.0, 180.0);
+    max_turn_deg_ = params.getInRange<double>("max_turn_deg", 2.0, 0.0, 180.0);
+    min_overlap_ = params.getInRange<double>("min_overlap", 0.5, 0.0, 1.0);
+    max_disagreement_m_ = params.getInRange<double>("max_disagreement_m", 0.1, 0.0, 100.0);
     drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
   }
 
@@ -149,6 +153,10 @@ class PlanIntegrationModule : public Module {
       const AssociationResult result = associator_->associate(detected, drift_.lengthSince(detected.normal));
       ++outcomes_[toString(result.outcome)];
       if (!result.accepted()) continue;
+      if (result.candidates.front().overlap < min_overlap_) {
+        ++outcomes_["overlap_too_small"];
+        continue;
+      }
       const WallFace& face = associator_->faces()[*result.face_index];
       if (commit(wall, face, result.gate_m, walls.t, out)) {
         committed_.insert(wall.id);
@@ -226,6 +234,10 @@ class PlanIntegrationModule : public Module {
         if (index.count(id)) propagation.previous.push_back({index[id], stored.target, stored.wall_normals});
       }
       const PropagationResult propagated = propagateCorrection(propagation, propagation_);
+      if (contradicted(aligned, propagated.poses)) {
+        ++outcomes_["contradicts_earlier_corrections"];
+        return false;
+      }
       corrected = propagated.poses;
       first_moved = propagated.window_begin;
     } else {
@@ -270,8 +282,8 @@ class PlanIntegrationModule : public Module {
   }
 
   // A match moves its observers at most by what the association's gate allowed and turns them by at most
-  // max_turn_deg: a bigger correction means the match is wrong (or the wall a different one), and the
-  // paper's corrections are bounded.
+  // max_turn_deg: a bigger correction means the match is wrong (on floor_2-2025-05-05 a 0.43 m plan face
+  // 3.6 deg off its wall turned the map and sent it 3 m off), and the paper's corrections are bounded.
   bool bounded(const MiniGraphResult& aligned, const std::vector<SE3>& poses, double gate_m) const {
     for (const CorrectedTarget& target : aligned.targets) {
       const SE3& before = poses[target.keyframe];
@@ -280,6 +292,16 @@ class PlanIntegrationModule : public Module {
       if (turn > max_turn_deg_ * M_PI / 180.0) return false;
     }
     return true;
+  }
+
+  // Step 2 could not bring a fresh target within max_disagreement_m of where Step 1 put it across its
+  // wall: the earlier corrections (right matches, by then) hold the map elsewhere, so this match is wrong.
+  bool contradicted(const MiniGraphResult& aligned, const std::vector<SE3>& propagated) const {
+    for (const CorrectedTarget& target : aligned.targets) {
+      const double miss = target.wall_normal.dot(propagated[target.keyframe].translation() - target.target.translation());
+      if (std::abs(miss) > max_disagreement_m_) return true;
+    }
+    return false;
   }
 
   void emitMatch(int wall, const WallFace& face, double t, Emitter& out) const {
@@ -299,7 +321,9 @@ class PlanIntegrationModule : public Module {
   PropagationParams propagation_;
   bool propagate_ = true;
   int min_observers_ = 3;
-  double max_turn_deg_ = 5.0;
+  double max_turn_deg_ = 2.0;
+  double min_overlap_ = 0.5;
+  double max_disagreement_m_ = 0.1;
 
   std::optional<WallAssociator> associator_;
   std::optional<std::uint64_t> map_;

@@ -14,3 +14,6 @@ modules:
       propagation: {}   # Step 2 window and the propagation prior profile (tau 1, lambda_r 1e3)
       propagate: true
       min_observers: 3
+      min_overlap: 0.5    # of the detected extent on the matched face
+      max_turn_deg: 2.0   # largest yaw correction one match may make
+      max_disagreement_m: 0.1   # a match the earlier corrections contradict is not committed

@@ -162,6 +162,17 @@ TEST_F(PlanIntegrationModuleTest, AWallWithTooFewObserversWaits) {
   EXPECT_TRUE(out.sent["plan_correction"].empty());
 }
 
+TEST_F(PlanIntegrationModuleTest, AWallMostlyOffItsFaceIsNotCommitted) {
+  std::unique_ptr<Module> module = make();
+  Collector out;
+  walk(*module, out);
+  auto walls = southWall();
+  const_cast<WallsMessage&>(*walls).walls.front().p1.x() = 20.0;  // the face ends at 10.5 m
+  module->process("walls", walls, out);
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+  EXPECT_EQ(module->report()["associations"]["overlap_too_small"], 1);
+}
+
 TEST_F(PlanIntegrationModuleTest, WithoutAPlanTheRunGoesOnUncorrected) {
   std::filesystem::remove(dir_ + "/dataset/floorplan.png");
   std::unique_ptr<Module> module = make();

@@ -199,10 +199,6 @@ class PlanIntegrationModule : public Module {
     problem.plan = VerticalPlane::throughPoint(horizontal(face.normal), horizontal(face.p0));
     problem.earlier_correction = !stored_.empty();
     const MiniGraphResult aligned = alignToPlan(problem, mini_graph_);
-    if (!bounded(aligned, problem.poses, gate_m)) {
-      ++outcomes_["correction_too_large"];
-      return false;
-    }
     spdlog::trace("plan integration: wall {} at ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f}), face {} ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f})",
                   wall.id, detected.p0.x(), detected.p0.y(), detected.p1.x(), detected.p1.y(), detected.normal.x(), detected.normal.y(),
                   face.id, face.p0.x(), face.p0.y(), face.p1.x(), face.p1.y(), face.normal.x(), face.normal.y());
@@ -211,19 +207,6 @@ class PlanIntegrationModule : public Module {
     if (!bounded(aligned, problem.poses, gate_m)) {
       ++outcomes_["correction_too_large"];
       return false;
-    }
-    spdlog::trace("plan integration: wall {} at ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f}), face {} ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f})",
-                  wall.id, detected.p0.x(), detected.p0.y(), detected.p1.x(), detected.p1.y(), detected.normal.x(), detected.normal.y(),
-                  face.id, face.p0.x(), face.p0.y(), face.p1.x(), face.p1.y(), face.normal.x(), face.normal.y());
-    spdlog::trace("  cost {:.3g} -> {:.3g}, detected az {:.3f} d {:.3f} -> az {:.3f} d {:.3f}, plan az {:.3f} d {:.3f}", aligned.initial_cost, aligned.final_cost,
-                  problem.detected.azimuth, problem.detected.distance, aligned.detected.azimuth, aligned.detected.distance, problem.plan.azimuth, problem.plan.distance);
-    for (const WallObservationOf& o : problem.observations) {
-      const Eigen::Vector3d n_w = problem.poses[o.keyframe].rotation() * o.normal_body;
-      spdlog::trace("  obs kf {}: n_w ({:.3f} {:.3f} {:.3f}) d_w {:.3f}", ids[o.keyframe], n_w.x(), n_w.y(), n_w.z(), o.distance_body + n_w.dot(problem.poses[o.keyframe].translation()));
-    }
-    for (const CorrectedTarget& target : aligned.targets) {
-      const Eigen::Vector3d shift = target.target.translation() - problem.poses[target.keyframe].translation();
-      spdlog::trace("  target kf {}: shift ({:.3f} {:.3f} {:.3f})", ids[target.keyframe], shift.x(), shift.y(), shift.z());
     }
 
     std::vector<SE3> corrected = problem.poses;

@@ -9,9 +9,7 @@ OUT="$BUILD_DIR/demo"
 mkdir -p "$OUT"
 
 "$BIN" simulate --scenario configs/scenarios/demo.yaml --out "$OUT/dataset"
-# The most complete pipeline that exists: the full one once the plan integration lands.
 CONFIG=configs/full.yaml
-[ -f "$CONFIG" ] || CONFIG=configs/walls.yaml
 "$BIN" run --config "$CONFIG" --dataset "$OUT/dataset" --out "$OUT/run"
 "$BIN" eval --dataset "$OUT/dataset" --run "$OUT/run" --out "$OUT/run/report.json"
 "$BIN" plot --dataset "$OUT/dataset" --run "$OUT/run" --out "$OUT/plot.png"

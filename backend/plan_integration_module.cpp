@@ -114,7 +114,6 @@ class PlanIntegrationModule : public Module {
     if (!view.keyframe) return;
     if (!map_ || view.map != *map_) {
       map_ = view.map;  // a new map: its own frame, nothing of the old one carries over
-      poses_.clear();
       covisibility_.clear();
       stored_.clear();
       committed_.clear();
@@ -158,7 +157,7 @@ class PlanIntegrationModule : public Module {
         continue;
       }
       const WallFace& face = associator_->faces()[*result.face_index];
-      if (commit(wall, face, result.gate_m, walls.t, out)) {
+      if (commit(wall, detected, face, result.gate_m, walls.t, out)) {
         committed_.insert(wall.id);
         if (face.wall_class == WallClass::Exterior) drift_.acceptExterior(face.normal);
         emitMatch(wall.id, face, walls.t, out);
@@ -177,7 +176,8 @@ class PlanIntegrationModule : public Module {
   }
 
   // Steps 1 and 2 for one accepted match; false when the wall's observers are no longer in the map.
-  bool commit(const ConfirmedWall& wall, const WallFace& face, double gate_m, double t, Emitter& out) {
+  bool commit(const ConfirmedWall& wall, const DetectedWall& detected, const WallFace& face, double gate_m, double t,
+              Emitter& out) {
     std::vector<std::uint64_t> ids;
     std::map<std::uint64_t, std::size_t> index;
     MiniGraphProblem problem;
@@ -194,7 +194,6 @@ class PlanIntegrationModule : public Module {
     for (const auto& [a, b] : covisibility_) {
       if (index.count(a) && index.count(b)) problem.covisibility.emplace_back(index[a], index[b]);
     }
-    const DetectedWall detected = inPlanFrame(wall);
     problem.detected = VerticalPlane::throughPoint(horizontal(detected.normal), horizontal(0.5 * (detected.p0 + detected.p1)));
     problem.plan = VerticalPlane::throughPoint(horizontal(face.normal), horizontal(face.p0));
     problem.earlier_correction = !stored_.empty();
@@ -210,7 +209,7 @@ class PlanIntegrationModule : public Module {
     }
 
     std::vector<SE3> corrected = problem.poses;
-    std::size_t first_moved = corrected.size();
+    std::vector<std::size_t> moved;  // indices written back, in order
     if (propagate_) {
       PropagationProblem propagation{problem.poses, problem.covisibility, aligned.targets, {}};
       for (const auto& [id, stored] : stored_) {
@@ -222,11 +221,11 @@ class PlanIntegrationModule : public Module {
         return false;
       }
       corrected = propagated.poses;
-      first_moved = propagated.window_begin;
+      for (std::size_t k = propagated.window_begin; k < ids.size(); ++k) moved.push_back(k);
     } else {
       for (const CorrectedTarget& target : aligned.targets) {
         corrected[target.keyframe] = target.target;
-        first_moved = std::min(first_moved, target.keyframe);
+        moved.push_back(target.keyframe);
       }
     }
 
@@ -235,24 +234,16 @@ class PlanIntegrationModule : public Module {
     correction->map = *map_;
     correction->T_plan_world = *anchor_;
     const SE3 T_world_plan = anchor_->inverse();
-    for (std::size_t k = first_moved; k < ids.size(); ++k) {
-      if (!propagate_ && !std::any_of(aligned.targets.begin(), aligned.targets.end(),
-                                      [&](const CorrectedTarget& c) { return c.keyframe == k; })) {
-        continue;
-      }
+    for (const std::size_t k : moved) {
       correction->keyframes.push_back({ids[k], poses_[ids[k]], T_world_plan * corrected[k]});
       max_shift_m_ = std::max(max_shift_m_, (corrected[k].translation() - problem.poses[k].translation()).norm());
     }
     for (const CorrectedTarget& target : aligned.targets) {
       const std::uint64_t id = ids[target.keyframe];
       correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal}});
-      StoredCorrection& stored = stored_[id];
-      stored.keyframe = target.keyframe;
+      StoredCorrection& stored = stored_[id];  // its `keyframe` index is set when it is used
       stored.target = target.target;
-      const bool repeated = std::any_of(stored.wall_normals.begin(), stored.wall_normals.end(), [&](const Eigen::Vector3d& n) {
-        return std::abs(n.dot(target.wall_normal)) >= propagation_.parallel_dot;
-      });
-      if (!repeated) stored.wall_normals.push_back(target.wall_normal);
+      stored.wall_normals = mergeWallNormals(stored.wall_normals, {target.wall_normal}, propagation_.parallel_dot);
     }
     for (const auto& [id, delta] : keyframeDeltas(*correction, ids)) poses_[id] = delta * poses_[id];
     ++corrections_;

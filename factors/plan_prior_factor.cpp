@@ -1,5 +1,8 @@
 #include "factors/plan_prior_factor.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <ceres/autodiff_cost_function.h>
 
 #include <Eigen/Cholesky>
@@ -35,6 +38,18 @@ struct PlanPriorResidual {
 };
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> mergeWallNormals(const std::vector<Eigen::Vector3d>& earlier,
+                                              const std::vector<Eigen::Vector3d>& fresh, double parallel_dot) {
+  std::vector<Eigen::Vector3d> merged = fresh;
+  for (const Eigen::Vector3d& old : earlier) {
+    const bool repeated = std::any_of(fresh.begin(), fresh.end(), [&](const Eigen::Vector3d& n) {
+      return std::abs(n.dot(old)) >= parallel_dot;
+    });
+    if (!repeated) merged.push_back(old);
+  }
+  return merged;
+}
 
 PlanPriorWeights PlanPriorWeights::fromConfig(const ConfigNode& node, const PlanPriorWeights& defaults) {
   PlanPriorWeights w = defaults;

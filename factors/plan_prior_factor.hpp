@@ -22,6 +22,11 @@ struct PlanPriorWeights {
   static PlanPriorWeights fromConfig(const ConfigNode& node, const PlanPriorWeights& defaults);
 };
 
+// The wall normals of a keyframe corrected again: the fresh ones, and the earlier ones not parallel
+// (|n_a . n_b| >= parallel_dot) to any of them, so a second wall adds its axis and the same wall replaces it.
+std::vector<Eigen::Vector3d> mergeWallNormals(const std::vector<Eigen::Vector3d>& earlier,
+                                              const std::vector<Eigen::Vector3d>& fresh, double parallel_dot);
+
 class PlanPriorFactor final : public Factor {
  public:
   PlanPriorFactor() = default;

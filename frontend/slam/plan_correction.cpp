@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/pipeline/plan_correction_deltas.hpp"
+#include "factors/plan_prior_factor.hpp"
 
 namespace mvp {
 namespace {
@@ -12,15 +13,8 @@ namespace {
 constexpr double kParallelDot = 0.9;
 
 void mergePrior(KeyFrame& keyframe, const PlanPriorTarget& prior) {
-  std::vector<Eigen::Vector3d> normals = prior.normals;
-  if (keyframe.plan_prior) {
-    for (const Eigen::Vector3d& old : keyframe.plan_prior->normals) {
-      bool repeated = false;
-      for (const Eigen::Vector3d& n : prior.normals) repeated = repeated || std::abs(n.dot(old)) >= kParallelDot;
-      if (!repeated) normals.push_back(old);
-    }
-  }
-  keyframe.plan_prior = KeyFrame::PlanPrior{prior.target, normals};
+  const std::vector<Eigen::Vector3d> earlier = keyframe.plan_prior ? keyframe.plan_prior->normals : std::vector<Eigen::Vector3d>{};
+  keyframe.plan_prior = KeyFrame::PlanPrior{prior.target, mergeWallNormals(earlier, prior.normals, kParallelDot)};
 }
 
 }  // namespace

@@ -131,6 +131,7 @@ class VisualInertialSlam {
   std::shared_ptr<MapViewMessage> takeMapView() { return std::exchange(map_view_, nullptr); }
   // The plan integration's write-back (plan_correction.hpp); ignored when it is for another map.
   void applyPlanCorrection(const PlanCorrectionMessage& correction);
+  std::size_t planCorrectionsApplied() const { return counters_.plan_corrections; }
   nlohmann::json statistics() const;
 
  private:

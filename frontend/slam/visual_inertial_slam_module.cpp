@@ -201,7 +201,7 @@ class VisualInertialSlamModule : public Module {
     fillBetweenTracked(&poses);
     std::optional<Pose4Dof> anchor = anchorCorrection(poses);
     anchor_ = anchor ? "init_pose" : (init_pose_ ? "init_pose not reached: SLAM world frame" : "SLAM world frame");
-    if (online_anchor_ && online_anchor_->second == slam_->map().id() && slam_->statistics().value("plan_corrections", 0) > 0) {
+    if (online_anchor_ && online_anchor_->second == slam_->map().id() && slam_->planCorrectionsApplied() > 0) {
       anchor = online_anchor_->first;
       anchor_ = "init_pose, fixed online (the plan integration corrected the map)";
     }

@@ -115,6 +115,13 @@ void ImuPreintegrator::reintegrate(const ImuBias& linearization_bias) {
   for (const Measurement& m : measurements_) step(m);
 }
 
+ImuPreintegrator ImuPreintegrator::concatenate(const ImuPreintegrator& first, const ImuPreintegrator& second) {
+  ImuPreintegrator joined(first.params_, first.result_.linearization_bias);
+  for (const Measurement& m : first.measurements_) joined.integrate(m.gyro, m.accel, m.dt);
+  for (const Measurement& m : second.measurements_) joined.integrate(m.gyro, m.accel, m.dt);
+  return joined;
+}
+
 double ImuPreintegrator::biasChange(const ImuBias& bias) const {
   return std::max((bias.gyro - result_.linearization_bias.gyro).cwiseAbs().maxCoeff(),
                   (bias.accel - result_.linearization_bias.accel).cwiseAbs().maxCoeff());

@@ -57,6 +57,10 @@ class ImuPreintegrator {
   void integrateSamples(const std::vector<ImuSample>& samples, double t0, double t1);
   // Integrates the stored measurements again about a new linearization bias.
   void reintegrate(const ImuBias& linearization_bias);
+  // The IMU over two consecutive intervals, `first`'s measurements then `second`'s, integrated about
+  // `first`'s linearization bias (ORB-SLAM3's MergePrevious: the link that replaces two when the
+  // keyframe between them is culled). Both must share their noise parameters.
+  static ImuPreintegrator concatenate(const ImuPreintegrator& first, const ImuPreintegrator& second);
   // Distance of `bias` from the linearization bias, max over the six components; owners reintegrate
   // when it grows past what the first-order correction covers.
   double biasChange(const ImuBias& bias) const;

@@ -7,6 +7,11 @@ The machine's load average is recorded with the results, as the real-time factor
 
   python3 scripts/vio_benchmark.py [--suite benchmarks/suites/vio_replays.yaml] [--build build]
       [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/vio_replays] [--scenarios a,b]
+      [--deterministic]
+
+--deterministic runs single-threaded (pipeline.threads 0): repeatable trajectories for ablations, whose
+differences would otherwise mix with the threaded mode's run-to-run spread; its real-time factor is not
+the shipped one.
 """
 import argparse
 import json
@@ -28,6 +33,7 @@ def main():
     parser.add_argument("--cache", default=DEFAULT_CACHE)
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/vio_replays"))
     parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
+    parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
     parser.add_argument("--reuse-runs", action="store_true",
                         help="keep run folders that already hold report.json (finish an interrupted batch)")
     args = parser.parse_args()
@@ -43,10 +49,11 @@ def main():
     for scenario in scenarios:
         data = dataset(binary, cache, scenario)
         for config in configs:
-            run_dir = cache / "runs" / f"{scenario}__{config.stem}"
+            run_dir = cache / "runs" / (f"{scenario}__{config.stem}" + ("__deterministic" if args.deterministic else ""))
             load_before = load_average()
             if not (args.reuse_runs and (run_dir / "report.json").exists()):
-                run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress"])
+                mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
+                run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress", *mode])
                 run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])
             report = json.loads((run_dir / "report.json").read_text())
             run_json = json.loads((run_dir / "run.json").read_text())
@@ -91,6 +98,8 @@ def main():
                      f"| {sum(r['ape_2d_mean_m'] for r in mine) / len(mine):.3f} | {sum(r['score_slam'] for r in mine) / len(mine):.1f} "
                      f"| {max(r['realtime_factor'] for r in mine):.3f} (max) | {max(r['peak_rss_mb'] for r in mine):.0f} (max) | |")
     lines.append("")
+    if args.deterministic:
+        lines.append("Deterministic mode (pipeline.threads 0): the real-time factor is one thread's, not the shipped one.")
     lines.append(f"Load average (1, 5, 15 min) before the first and after the last run: {rows[0]['load_average_before']} / "
                  f"{rows[-1]['load_average_after']}." if rows else "No runs.")
     out.with_suffix(".md").write_text("\n".join(lines) + "\n")

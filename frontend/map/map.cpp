@@ -106,6 +106,9 @@ void Map::replaceMapPoint(MapPointId from, MapPointId into, const Rig& rig) {
   if (from == into) return;
   mapPoint(into);  // must exist
   const std::vector<Observation> moved = mapPoint(from).observations;
+  // One landmark: its tracking statistics add up (ORB-SLAM's Replace).
+  mapPoint(into).visible += mapPoint(from).visible;
+  mapPoint(into).found += mapPoint(from).found;
   eraseMapPoint(from);
   for (const Observation& o : moved) {
     const std::vector<Observation>& present = mapPoint(into).observations;

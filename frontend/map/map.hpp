@@ -46,7 +46,8 @@ class Map {
   // Erases the keyframe and its observations (points left unobserved go with it).
   void eraseKeyFrame(KeyFrameId keyframe);
   // Fusion of duplicates: `from`'s observations move to `into` (those whose keyframe and camera already
-  // observe `into` are dropped), then `from` is erased and `into`'s descriptor and geometry updated.
+  // observe `into` are dropped) and its tracking statistics add to `into`'s, then `from` is erased and
+  // `into`'s descriptor and geometry updated.
   void replaceMapPoint(MapPointId from, MapPointId into, const Rig& rig);
 
   // The observation's descriptor with the least median Hamming distance to the others.

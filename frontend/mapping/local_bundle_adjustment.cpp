@@ -1,8 +1,10 @@
 #include "frontend/mapping/local_bundle_adjustment.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <shared_mutex>
 
 #include "backend/factor_error.hpp"
 #include "backend/factor_graph.hpp"
@@ -87,7 +89,9 @@ class VisualTerms {
   // Writes the points back, erases the observations above the chi-square threshold and refreshes the
   // touched points. Returns how many observations were removed.
   std::size_t writeBack(const FactorGraph& graph, const Values& values) {
-    for (const MapPointId id : points_) map_.mapPoint(id).position = values.point(L(id));
+    for (const MapPointId id : points_) {
+      if (map_.hasMapPoint(id)) map_.mapPoint(id).position = values.point(L(id));
+    }
     std::set<MapPointId> touched;
     std::size_t removed = 0;
     for (const Link& link : links_) {
@@ -125,6 +129,29 @@ class VisualTerms {
   std::vector<Link> links_;
 };
 
+// The locks of an UnlockedSolve; none without one (the caller holds the unique lock).
+class SolveLocks {
+ public:
+  SolveLocks(Map& map, const UnlockedSolve* unlocked)
+      : read_(map.mutex(), std::defer_lock), write_(map.mutex(), std::defer_lock), unlocked_(unlocked) {
+    if (unlocked_) read_.lock();
+  }
+  void beforeSolve() {
+    if (unlocked_) read_.unlock();
+  }
+  // Whether the solution may be written back (then the unique lock is held).
+  bool beforeWriteBack() {
+    if (!unlocked_) return true;
+    write_.lock();
+    return !unlocked_->still_valid || unlocked_->still_valid();
+  }
+
+ private:
+  std::shared_lock<std::shared_mutex> read_;
+  std::unique_lock<std::shared_mutex> write_;
+  const UnlockedSolve* unlocked_;
+};
+
 OptimizationSummary solve(const FactorGraph& graph, Values& values, int max_iterations) {
   OptimizerOptions options;
   options.max_iterations = max_iterations;
@@ -135,7 +162,8 @@ OptimizationSummary solve(const FactorGraph& graph, Values& values, int max_iter
 }  // namespace
 
 LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window, const Rig& rig,
-                                                   const LocalBundleAdjustmentParams& params) {
+                                                   const LocalBundleAdjustmentParams& params, const UnlockedSolve* unlocked) {
+  SolveLocks locks(map, unlocked);
   const std::set<KeyFrameId> free(window.begin(), window.end());
   VisualTerms visual(map, free, rig, params);
   if (visual.fixedObservers().empty() && free.size() < 2) {
@@ -152,6 +180,7 @@ LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<K
   }
   visual.addTo(graph, values);
 
+  locks.beforeSolve();
   const OptimizationSummary solved = solve(graph, values, params.max_iterations);
   LocalBundleAdjustmentSummary summary;
   summary.keyframes_optimized = free.size() - held;
@@ -160,14 +189,22 @@ LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<K
   summary.observations = visual.observations();
   summary.initial_cost = solved.initial_cost;
   summary.final_cost = solved.final_cost;
-  for (const KeyFrameId id : free) map.keyFrame(id).T_world_imu = values.pose(X(id));
+  if (!locks.beforeWriteBack()) {
+    summary.discarded = true;
+    return summary;
+  }
+  for (const KeyFrameId id : free) {
+    if (map.hasKeyFrame(id)) map.keyFrame(id).T_world_imu = values.pose(X(id));
+  }
   summary.observations_removed = visual.writeBack(graph, values);
   return summary;
 }
 
 LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window,
-                                                           const Rig& rig, const LocalBundleAdjustmentParams& params) {
+                                                           const Rig& rig, const LocalBundleAdjustmentParams& params,
+                                                           const UnlockedSolve* unlocked) {
   if (window.empty()) throw Error("local inertial bundle adjustment", "", "empty window");
+  SolveLocks locks(map, unlocked);
   const std::set<KeyFrameId> free(window.begin(), window.end());
   VisualTerms visual(map, free, rig, params);
   Values values;
@@ -226,6 +263,7 @@ LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::
   }
   visual.addTo(graph, values);
 
+  locks.beforeSolve();
   const OptimizationSummary solved = solve(graph, values, params.max_iterations);
   summary.keyframes_optimized = window.size() - (before ? 0 : 1);
   summary.keyframes_fixed = visual.fixedObservers().size() + 1;
@@ -233,7 +271,12 @@ LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::
   summary.observations = visual.observations();
   summary.initial_cost = solved.initial_cost;
   summary.final_cost = solved.final_cost;
+  if (!locks.beforeWriteBack()) {
+    summary.discarded = true;
+    return summary;
+  }
   for (const KeyFrameId id : window) {
+    if (!map.hasKeyFrame(id)) continue;
     KeyFrame& kf = map.keyFrame(id);
     kf.T_world_imu = values.pose(X(id));
     kf.velocity = values.velocity(V(id));

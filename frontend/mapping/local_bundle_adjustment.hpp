@@ -16,7 +16,12 @@
 // window keyframe the plan integration corrected keeps its target as a plan_prior factor (the local-BA
 // profile of the paper's table), so later optimizations do not undo the correction.
 //
-// The caller holds the map's unique lock.
+// Locking: without an UnlockedSolve the caller holds the map's unique lock. With one, the adjustment
+// takes the locks itself: it reads the map under a shared lock, solves holding none (tracking goes on)
+// and writes back under the unique lock, unless `still_valid`, asked under that lock, says the map was
+// moved meanwhile (a plan correction): the solution is then dropped. Points and observations erased
+// meanwhile are skipped.
+#include <functional>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -45,6 +50,10 @@ struct LocalBundleAdjustmentParams {
   static LocalBundleAdjustmentParams fromConfig(const ConfigNode& node);
 };
 
+struct UnlockedSolve {
+  std::function<bool()> still_valid;
+};
+
 struct LocalBundleAdjustmentSummary {
   std::size_t keyframes_optimized = 0;
   std::size_t keyframes_fixed = 0;
@@ -55,17 +64,20 @@ struct LocalBundleAdjustmentSummary {
   std::size_t plan_priors = 0;
   double initial_cost = 0.0;
   double final_cost = 0.0;
+  bool discarded = false;  // the map moved during an unlocked solve: nothing written back
 };
 
 // Throws mvp::Error for a window keyframe that is not in the map, or when nothing holds the gauge (no
 // keyframe outside the window observes the window's points and the window has fewer than two keyframes).
 LocalBundleAdjustmentSummary localBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window, const Rig& rig,
-                                                   const LocalBundleAdjustmentParams& params);
+                                                   const LocalBundleAdjustmentParams& params,
+                                                   const UnlockedSolve* unlocked = nullptr);
 
 // `window`: keyframes in time order, each one's `previous` the one before it (the first's may lie
 // outside the window). Every window keyframe but a first without predecessor needs its preintegration.
 // Throws mvp::Error otherwise.
 LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::vector<KeyFrameId>& window,
-                                                           const Rig& rig, const LocalBundleAdjustmentParams& params);
+                                                           const Rig& rig, const LocalBundleAdjustmentParams& params,
+                                                           const UnlockedSolve* unlocked = nullptr);
 
 }  // namespace mvp

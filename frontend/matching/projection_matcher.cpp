@@ -8,8 +8,8 @@
 
 namespace mvp {
 
-ProjectionMatcherParams ProjectionMatcherParams::fromConfig(const ConfigNode& node) {
-  ProjectionMatcherParams p;
+ProjectionMatcherParams ProjectionMatcherParams::fromConfig(const ConfigNode& node, const ProjectionMatcherParams& defaults) {
+  ProjectionMatcherParams p = defaults;
   p.radius_px = node.getInRange<double>("radius_px", p.radius_px, 0.5, 200.0);
   p.max_distance = node.getInRange<int>("max_distance", p.max_distance, 1, 256);
   p.ratio = node.getInRange<double>("ratio", p.ratio, 0.1, 1.0);

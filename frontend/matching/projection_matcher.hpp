@@ -19,8 +19,10 @@ struct ProjectionMatcherParams {
   double max_view_angle_deg = 60.0;  // between the point's mean viewing direction and this ray
   int level_window = 1;         // levels searched on each side of the predicted one
 
-  // Keys: radius_px, max_distance, ratio, max_view_angle_deg, level_window (all optional).
-  static ProjectionMatcherParams fromConfig(const ConfigNode& node);
+  // Keys: radius_px, max_distance, ratio, max_view_angle_deg, level_window (all optional, `defaults`
+  // when absent).
+  static ProjectionMatcherParams fromConfig(const ConfigNode& node, const ProjectionMatcherParams& defaults);
+  static ProjectionMatcherParams fromConfig(const ConfigNode& node) { return fromConfig(node, ProjectionMatcherParams{}); }
 };
 
 struct ProjectionMatch {

@@ -49,6 +49,17 @@ VisualInertialSlam::VisualInertialSlam(const Rig& rig, const VisualInertialSlamP
                                                 " is not among the cameras used");
   }
   atlas_.createMap();
+  if (params_.mapping_thread) mapper_ = std::thread([this] { mappingLoop(); });
+}
+
+VisualInertialSlam::~VisualInertialSlam() {
+  if (!mapper_.joinable()) return;
+  {
+    const std::lock_guard lock(queue_mutex_);
+    stop_mapping_ = true;
+  }
+  queue_changed_.notify_all();
+  mapper_.join();
 }
 
 // Cameras are extracted concurrently when allowed: they are independent.
@@ -73,20 +84,102 @@ RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& image
 }
 
 void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& images) {
-  const std::size_t index = frames_.size();
-  frames_.push_back({t, std::nullopt, SE3(), false});
+  rethrowMappingFailure();
+  std::size_t index = 0;
+  {
+    const std::lock_guard lock(frames_mutex_);
+    index = frames_.size();
+    frames_.push_back({t, std::nullopt, SE3(), false});
+  }
   ++counters_.frames;
   map_view_.reset();
   const auto started = std::chrono::steady_clock::now();
   RigFrame frame = extract(t, images);
-  const auto extracted = std::chrono::steady_clock::now();
-  counters_.extraction_s += std::chrono::duration<double>(extracted - started).count();
+  counters_.extraction_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!map_ready_) {
+    const auto tracking = std::chrono::steady_clock::now();
     initializeMap(index, std::move(frame));
+    counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tracking).count();
   } else {
-    track(index, frame);
+    trackAndMap(index, frame);
   }
-  counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - extracted).count();
+}
+
+void VisualInertialSlam::setFrame(std::size_t index, const FramePose& pose) {
+  const std::lock_guard lock(frames_mutex_);
+  frames_[index] = pose;
+}
+
+// Tracking holds the map's lock over the whole frame, so the frame's pose, its reference keyframe and
+// the map view are of one state of the map; local mapping's steps run between frames, its BA's solve
+// alongside them.
+void VisualInertialSlam::trackAndMap(std::size_t index, const RigFrame& frame) {
+  Map& map = atlas_.activeMap();
+  const auto started = std::chrono::steady_clock::now();
+  TrackOutcome outcome;
+  {
+    const std::unique_lock lock(map.mutex());
+    outcome = track(index, frame);
+  }
+  counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (outcome.map_lost) {
+    resetMap();
+    return;
+  }
+  if (!outcome.keyframe) return;
+  if (mapper_.joinable()) {
+    const std::lock_guard lock(queue_mutex_);
+    queue_.emplace_back(&map, *outcome.keyframe);
+    queue_changed_.notify_all();
+    return;
+  }
+  const SE3 before_mapping = map.keyFrame(*outcome.keyframe).T_world_imu;
+  localMapping(map, *outcome.keyframe);
+  if (!outcome.tracked) return;
+  // The motion model follows the map: local BA (or the IMU initialization) moved the new keyframe, which
+  // is the last tracked frame.
+  const SE3 correction = map.keyFrame(*outcome.keyframe).T_world_imu * before_mapping.inverse();
+  last_tracked_->second = map.keyFrame(*outcome.keyframe).T_world_imu;
+  if (before_last_tracked_) before_last_tracked_->second = correction * before_last_tracked_->second;
+  const std::shared_lock lock(map.mutex());
+  recordKeyFrameView(map, *outcome.keyframe);
+}
+
+// Local mapping's own thread (threaded mode): keyframes in insertion order; a keyframe leaves the queue
+// once mapped, so an empty queue means idle.
+void VisualInertialSlam::mappingLoop() {
+  std::unique_lock lock(queue_mutex_);
+  while (true) {
+    queue_changed_.wait(lock, [&] { return stop_mapping_ || !queue_.empty(); });
+    if (stop_mapping_) return;
+    const auto [map, keyframe] = queue_.front();
+    lock.unlock();
+    try {
+      localMapping(*map, keyframe);
+    } catch (...) {
+      const std::lock_guard failure(queue_mutex_);
+      mapping_failure_ = std::current_exception();
+    }
+    lock.lock();
+    queue_.pop_front();
+    queue_changed_.notify_all();
+  }
+}
+
+void VisualInertialSlam::waitForMapping() {
+  std::unique_lock lock(queue_mutex_);
+  queue_changed_.wait(lock, [&] { return queue_.empty() || stop_mapping_; });
+  lock.unlock();
+  rethrowMappingFailure();
+}
+
+void VisualInertialSlam::rethrowMappingFailure() {
+  std::exception_ptr failure;
+  {
+    const std::lock_guard lock(queue_mutex_);
+    failure = std::exchange(mapping_failure_, nullptr);
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
@@ -118,8 +211,8 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
   }
   spdlog::debug("map initialized at t={:.2f} s: {} points from {} matches", frame.t, result.points, result.matches);
   map_ready_ = true;
-  frames_[init_reference_->index] = {a.t, result.first, SE3(), true};
-  frames_[index] = {frame.t, result.second, SE3(), true};
+  setFrame(init_reference_->index, {a.t, result.first, SE3(), true});
+  setFrame(index, {frame.t, result.second, SE3(), true});
   last_keyframe_ = result.second;
   last_keyframe_tracked_ = result.points;
   counters_.keyframes += 2;
@@ -154,7 +247,7 @@ void VisualInertialSlam::trackPremapFrames(Map& map) {
       tracked = trackLocalMap(map, points, pending.frame.cameras, rig_, predicted, params_.tracking);
     }
     const SE3 pose = tracked.tracked ? tracked.T_world_imu : predicted;
-    frames_[pending.index] = {pending.frame.t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked};
+    setFrame(pending.index, {pending.frame.t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked});
     if (tracked.tracked) ++counters_.premap_tracked;
   }
   premap_.clear();
@@ -227,14 +320,13 @@ std::vector<MapPointId> VisualInertialSlam::localPoints(const Map& map) const {
   return {points.begin(), points.end()};
 }
 
-void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
+VisualInertialSlam::TrackOutcome VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   Map& map = atlas_.activeMap();
   const Prediction prediction = predictPose(frame.t);
   const SE3& predicted = prediction.pose;
   std::vector<MapPointId> local;
   LocalMapTrackingResult tracked;
   {
-    const std::shared_lock lock(map.mutex());
     local = localPoints(map);
     LocalMapTrackingParams tracking = params_.tracking;
     if (inertial_initialized_) tracking.min_inliers = params_.min_inliers_inertial;
@@ -266,33 +358,26 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
     ++counters_.lost;
     const double lost_for = frame.t - (last_tracked_ ? last_tracked_->first : reference.t);
     if (lost_for > (inertial_initialized_ ? params_.max_lost_s : params_.max_lost_before_imu_s)) {
-      resetMap();
-      return;
+      return {std::nullopt, false, true};
     }
-    if (!inertial_initialized_) return;
-    frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * predicted, false};
+    if (!inertial_initialized_) return {};
+    setFrame(index, {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * predicted, false});
     ++counters_.imu_propagated;
     // Carried by the IMU, the rig still makes keyframes: their points, triangulated with the IMU's
     // baselines, are what tracking finds again after a view without enough map.
-    if (frame.t - reference.t < params_.lost_keyframe_interval_s) return;
+    if (frame.t - reference.t < params_.lost_keyframe_interval_s) return {};
     LocalMapTrackingResult carried;
     carried.T_world_imu = predicted;
     for (const CameraFeatures& camera : frame.cameras) carried.points.emplace_back(camera.size());
-    KeyFrameId keyframe;
-    {
-      const std::unique_lock lock(map.mutex());
-      keyframe = insertKeyFrame(map, frame, carried);
-    }
+    const KeyFrameId keyframe = insertKeyFrame(map, frame, carried);
     ++counters_.keyframes_while_lost;
-    frames_[index] = {frame.t, keyframe, SE3(), false};
-    localMapping(map, keyframe);
-    return;
+    setFrame(index, {frame.t, keyframe, SE3(), false});
+    return {keyframe, false, false};
   }
   ++counters_.tracked;
-  frames_[index] = {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * tracked.T_world_imu, true};
+  setFrame(index, {frame.t, *last_keyframe_, reference.T_world_imu.inverse() * tracked.T_world_imu, true});
   {
     // Tracking statistics for point culling: visible = projects into a camera's image at the pose.
-    const std::unique_lock lock(map.mutex());
     const SE3 T_imu_world = tracked.T_world_imu.inverse();
     for (const MapPointId id : local) {
       if (!map.hasMapPoint(id)) continue;
@@ -315,21 +400,12 @@ void VisualInertialSlam::track(std::size_t index, const RigFrame& frame) {
   before_last_tracked_ = last_tracked_;
   last_tracked_ = std::make_pair(frame.t, tracked.T_world_imu);
   recordMapView(map, frame, tracked);
-  if (!needKeyFrame(frame.t, tracked.inliers)) return;
-  KeyFrameId keyframe;
-  {
-    const std::unique_lock lock(map.mutex());
-    keyframe = insertKeyFrame(map, frame, tracked);
-  }
-  frames_[index] = {frame.t, keyframe, SE3(), true};
-  const SE3 before_mapping = map.keyFrame(keyframe).T_world_imu;
-  localMapping(map, keyframe);
-  // The motion model follows the map: local BA (or the IMU initialization) moved the new keyframe, which
-  // is the last tracked frame.
-  const SE3 correction = map.keyFrame(keyframe).T_world_imu * before_mapping.inverse();
-  last_tracked_->second = map.keyFrame(keyframe).T_world_imu;
-  if (before_last_tracked_) before_last_tracked_->second = correction * before_last_tracked_->second;
-  recordKeyFrameView(map, keyframe);
+  if (!needKeyFrame(frame.t, tracked.inliers)) return {};
+  const KeyFrameId keyframe = insertKeyFrame(map, frame, tracked);
+  setFrame(index, {frame.t, keyframe, SE3(), true});
+  // Threaded, the keyframe is mapped later: its view carries the local map as it is now.
+  if (mapper_.joinable()) recordKeyFrameView(map, keyframe);
+  return {keyframe, true, false};
 }
 
 void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
@@ -338,7 +414,6 @@ void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, co
   view->map = map.id();
   view->inertial = inertial_initialized_;
   view->T_world_imu = tracked.T_world_imu;
-  const std::shared_lock lock(map.mutex());
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
       const auto& id = tracked.points[c][k];
@@ -355,7 +430,6 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   // Local mapping may have started a new map (the IMU initialization failing for good) or the frame
   // may have been made a keyframe while lost: no tracked view to extend then.
   if (!map_view_ || map_view_->map != atlas_.activeMap().id()) return;
-  const std::shared_lock lock(map.mutex());
   if (!map.hasKeyFrame(keyframe)) return;
   map_view_->keyframe = keyframe;
   map_view_->inertial = inertial_initialized_;
@@ -373,6 +447,7 @@ void VisualInertialSlam::applyPlanCorrection(const PlanCorrectionMessage& correc
   {
     const std::unique_lock lock(map.mutex());
     applied = mvp::applyPlanCorrection(map, correction);
+    if (applied.newest_delta) ++map_moves_;
   }
   if (!applied.newest_delta) {
     ++counters_.plan_corrections_ignored;
@@ -391,6 +466,11 @@ void VisualInertialSlam::applyPlanCorrection(const PlanCorrectionMessage& correc
 bool VisualInertialSlam::needKeyFrame(double t, std::size_t inliers) const {
   const double since = t - atlas_.activeMap().keyFrame(*last_keyframe_).t;
   if (since < params_.keyframe_min_interval_s) return false;
+  if (mapper_.joinable()) {
+    // ORB-SLAM3's "local mapping accepts keyframes": none while one still waits for the mapper.
+    const std::lock_guard lock(queue_mutex_);
+    if (queue_.size() > 1) return false;
+  }
   return since >= params_.keyframe_max_interval_s ||
          static_cast<double>(inliers) < params_.keyframe_tracked_ratio * static_cast<double>(last_keyframe_tracked_);
 }
@@ -429,50 +509,88 @@ KeyFrameId VisualInertialSlam::insertKeyFrame(Map& map, const RigFrame& frame, c
   return id;
 }
 
+// Three steps, each under the map's lock (tracking's frames run between them): new points, culling
+// and fusion; local BA, which reads the map, solves holding no lock and writes back, dropping its
+// solution when a plan correction moved the map meanwhile; the IMU initialization or refinement.
 void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
-  const std::unique_lock lock(map.mutex());
   const auto started = std::chrono::steady_clock::now();
   struct AddTime {
     std::chrono::steady_clock::time_point started;
     double* total;
     ~AddTime() { *total += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); }
   } add_time{started, &counters_.mapping_s};
-  const MapPointId before = map.mapPoints().empty() ? 0 : map.mapPoints().rbegin()->first + 1;
-  std::set<KeyFrameId> neighbours;
-  for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
-    if (neighbours.size() >= static_cast<std::size_t>(params_.triangulation_neighbours)) break;
-    neighbours.insert(id);
+  {
+    const std::unique_lock lock(map.mutex());
+    const MapPointId before = map.mapPoints().empty() ? 0 : map.mapPoints().rbegin()->first + 1;
+    std::set<KeyFrameId> neighbours;
+    for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+      if (neighbours.size() >= static_cast<std::size_t>(params_.triangulation_neighbours)) break;
+      neighbours.insert(id);
+    }
+    if (const auto previous = map.keyFrame(keyframe).previous) neighbours.insert(*previous);
+    for (const KeyFrameId n : neighbours) {
+      counters_.points_created += triangulateBetweenKeyFrames(map, keyframe, n, rig_, params_.triangulation).created;
+    }
+    for (auto it = map.mapPoints().lower_bound(before); it != map.mapPoints().end(); ++it) recent_points_.push_back(it->first);
+    cullPoints(map, keyframe);
+    if (params_.fuse_points) {
+      const PointFusionCounts fused = fuseWithNeighbours(map, keyframe, {neighbours.begin(), neighbours.end()}, rig_, params_.fusion);
+      counters_.points_fused += fused.merged;
+      counters_.fusion_observations += fused.observations_added;
+    }
   }
-  if (const auto previous = map.keyFrame(keyframe).previous) neighbours.insert(*previous);
-  for (const KeyFrameId n : neighbours) {
-    counters_.points_created += triangulateBetweenKeyFrames(map, keyframe, n, rig_, params_.triangulation).created;
-  }
-  for (auto it = map.mapPoints().lower_bound(before); it != map.mapPoints().end(); ++it) recent_points_.push_back(it->first);
-  cullPoints(map, keyframe);
 
+  const std::size_t moves = map_moves_.load();
+  const UnlockedSolve unlocked{[&] { return map_moves_.load() == moves; }};
   try {
     if (inertial_initialized_) {
-      localInertialBundleAdjustment(map, keyFrameChain(map, static_cast<std::size_t>(params_.local_ba_window)), rig_,
-                                    params_.local_ba);
+      std::vector<KeyFrameId> window;
+      {
+        const std::shared_lock lock(map.mutex());
+        window = keyFrameChain(map, keyframe, static_cast<std::size_t>(params_.local_ba_window));
+      }
+      const LocalBundleAdjustmentSummary s = localInertialBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
+      if (s.discarded) ++counters_.local_ba_discarded;
     } else {
       std::vector<KeyFrameId> window{keyframe};
-      for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
-        if (window.size() >= static_cast<std::size_t>(params_.local_ba_window)) break;
-        window.push_back(id);
+      {
+        const std::shared_lock lock(map.mutex());
+        for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+          if (window.size() >= static_cast<std::size_t>(params_.local_ba_window)) break;
+          window.push_back(id);
+        }
       }
-      localBundleAdjustment(map, window, rig_, params_.local_ba);
+      const LocalBundleAdjustmentSummary s = localBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
+      if (s.discarded) ++counters_.local_ba_discarded;
     }
   } catch (const Error& e) {
     spdlog::debug("local BA skipped: {}", e.what());
   }
 
+  const std::unique_lock lock(map.mutex());
   if (!inertial_initialized_) {
     tryInertialInitialization(map);
   } else if (refinements_done_ < params_.inertial_refine_after_s.size() &&
              map.keyFrame(keyframe).t - inertial_init_time_ >= params_.inertial_refine_after_s[refinements_done_]) {
-    fullInertialBundleAdjustment(map);
+    refineInertial(map);
     ++refinements_done_;
   }
+  if (params_.cull_keyframes) cullKeyFrames(map, keyframe);
+}
+
+// Frames referencing a culled keyframe move to its predecessor, keeping their world pose.
+void VisualInertialSlam::cullKeyFrames(Map& map, KeyFrameId keyframe) {
+  const KeyFrameCullingState state{inertial_initialized_, refinements_done_ >= params_.inertial_refine_after_s.size()};
+  const auto follow = [&](KeyFrameId culled, KeyFrameId previous) {
+    const SE3 T_previous_culled = map.keyFrame(previous).T_world_imu.inverse() * map.keyFrame(culled).T_world_imu;
+    const std::lock_guard lock(frames_mutex_);
+    for (FramePose& f : frames_) {
+      if (f.reference != culled) continue;
+      f.reference = previous;
+      f.T_reference_imu = T_previous_culled * f.T_reference_imu;
+    }
+  };
+  counters_.keyframes_culled += cullRedundantKeyFrames(map, keyframe, state, params_.culling, follow).size();
 }
 
 // ORB-SLAM3's MapPointCulling on the points of the last keyframes: found by tracking in too few of the
@@ -494,9 +612,9 @@ void VisualInertialSlam::cullPoints(Map& map, KeyFrameId keyframe) {
   recent_points_ = std::move(still_recent);
 }
 
-std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, std::size_t max_length) const {
+std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, KeyFrameId newest, std::size_t max_length) const {
   std::vector<KeyFrameId> chain;
-  for (std::optional<KeyFrameId> k = last_keyframe_; k && map.hasKeyFrame(*k) && chain.size() < max_length;
+  for (std::optional<KeyFrameId> k = newest; k && map.hasKeyFrame(*k) && chain.size() < max_length;
        k = map.keyFrame(*k).previous) {
     chain.push_back(*k);
   }
@@ -505,31 +623,38 @@ std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, std::s
 }
 
 void VisualInertialSlam::tryInertialInitialization(Map& map) {
-  const std::vector<KeyFrameId> chain = keyFrameChain(map, map.keyFrames().size());
+  const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
   if (chain.size() < static_cast<std::size_t>(params_.inertial_init_min_keyframes)) return;
   if (map.keyFrame(chain.back()).t - map.keyFrame(chain.front()).t < params_.inertial_init_after_s) return;
-  InertialInitInput input;
-  for (std::size_t k = 0; k < chain.size(); ++k) {
-    const KeyFrame& kf = map.keyFrame(chain[k]);
-    input.visual_poses.push_back(kf.T_world_imu);
-    if (k > 0) input.preintegrations.push_back(kf.preintegration);
-  }
   ++counters_.inertial_init_attempts;
-  const InertialInitResult result = initializeInertial(input, params_.inertial);
+  const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
   if (!result.success) {
     counters_.inertial_failure = result.failure;
     return;
   }
-  // Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
-  // is metric already), then rotate by R_world_visual.
+  applyInertialAlignment(map, chain, result);
+  inertial_initialized_ = true;
+  inertial_init_time_ = map.keyFrame(chain.back()).t;
+  counters_.inertial_scale = result.scale;
+  spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f}, |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
+                inertial_init_time_, result.scale, result.bias.gyro.norm(), result.bias.accel.norm());
+  fullInertialBundleAdjustment(map);
+}
+
+// Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
+// is metric already), then rotate by R_world_visual; velocities and the bias from the MAP. Frames keep
+// their world pose through the change of their reference keyframe.
+void VisualInertialSlam::applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain,
+                                                const InertialInitResult& result) {
   const Eigen::Vector3d lever = rig_.cameras[static_cast<std::size_t>(params_.initializer.camera)].T_imu_cam.translation();
   const auto transform = [&](const SE3& T) {
     const Eigen::Matrix3d R = result.R_world_visual * T.rotation();
     const Eigen::Vector3d centre = result.R_world_visual * (result.scale * (T.translation() + T.rotation() * lever));
     return SE3(R, centre - R * lever);
   };
+  const std::lock_guard frames_lock(frames_mutex_);
   std::vector<std::optional<SE3>> frame_poses;
-  for (std::size_t i = 0; i < frames_.size(); ++i) frame_poses.push_back(framePose(i));
+  for (std::size_t i = 0; i < frames_.size(); ++i) frame_poses.push_back(framePoseUnlocked(map, i));
   for (std::size_t k = 0; k < chain.size(); ++k) {
     KeyFrame& kf = map.keyFrame(chain[k]);
     kf.T_world_imu = transform(kf.T_world_imu);
@@ -542,11 +667,37 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
     if (!frame_poses[i] || !frames_[i].reference) continue;
     frames_[i].T_reference_imu = map.keyFrame(*frames_[i].reference).T_world_imu.inverse() * transform(*frame_poses[i]);
   }
-  inertial_initialized_ = true;
-  inertial_init_time_ = map.keyFrame(chain.back()).t;
-  counters_.inertial_scale = result.scale;
-  spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f}, |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
-                inertial_init_time_, result.scale, result.bias.gyro.norm(), result.bias.accel.norm());
+}
+
+InertialInitInput VisualInertialSlam::inertialInput(const Map& map, const std::vector<KeyFrameId>& chain) const {
+  InertialInitInput input;
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const KeyFrame& kf = map.keyFrame(chain[k]);
+    input.visual_poses.push_back(kf.T_world_imu);
+    if (k > 0) input.preintegrations.push_back(kf.preintegration);
+  }
+  input.bias_prior = map.keyFrame(chain.back()).bias;
+  return input;
+}
+
+// ORB-SLAM3's refinements of the IMU initialization (VIBA 1 and 2): the inertial-only MAP again, on
+// the longer map, which observes scale and gravity better; the map is rescaled and re-levelled by its
+// answer, then the full inertial BA runs. After a plan correction the map is held in the plan frame
+// (its keyframes carry plan priors), so only the full BA runs then.
+void VisualInertialSlam::refineInertial(Map& map) {
+  const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
+  const bool on_plan = std::any_of(map.keyFrames().begin(), map.keyFrames().end(),
+                                   [](const auto& entry) { return entry.second.plan_prior.has_value(); });
+  if (params_.refine_scale && !on_plan && chain.size() >= 3) {
+    const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
+    if (result.success) {
+      applyInertialAlignment(map, chain, result);
+      counters_.refined_scales.push_back(result.scale);
+      spdlog::debug("IMU refinement at t={:.2f} s: scale x{:.4f}", map.keyFrame(chain.back()).t, result.scale);
+    } else {
+      spdlog::debug("IMU refinement kept the scale: {}", result.failure);
+    }
+  }
   fullInertialBundleAdjustment(map);
 }
 
@@ -554,12 +705,13 @@ void VisualInertialSlam::fullInertialBundleAdjustment(Map& map) {
   LocalBundleAdjustmentParams params = params_.local_ba;
   params.max_iterations = params_.full_ba_iterations;
   const LocalBundleAdjustmentSummary s =
-      localInertialBundleAdjustment(map, keyFrameChain(map, map.keyFrames().size()), rig_, params);
+      localInertialBundleAdjustment(map, keyFrameChain(map, *last_keyframe_, map.keyFrames().size()), rig_, params);
   spdlog::debug("full inertial BA: {} keyframes, {} points, {} observations ({} removed), cost {:.1f} -> {:.1f}",
                 s.keyframes_optimized, s.points, s.observations, s.observations_removed, s.initial_cost, s.final_cost);
 }
 
 void VisualInertialSlam::resetMap() {
+  waitForMapping();
   spdlog::debug("tracking lost for more than {} s: starting a new map", params_.max_lost_s);
   atlas_.createMap();
   map_ready_ = false;
@@ -575,16 +727,27 @@ void VisualInertialSlam::resetMap() {
 }
 
 std::optional<SE3> VisualInertialSlam::framePose(std::size_t index) const {
-  const FramePose& f = frames_.at(index);
-  if (!f.reference) return std::nullopt;
   const Map& map = atlas_.activeMap();
-  if (!map.hasKeyFrame(*f.reference)) return std::nullopt;
+  const std::shared_lock lock(map.mutex());
+  const std::lock_guard frames_lock(frames_mutex_);
+  return framePoseUnlocked(map, index);
+}
+
+double VisualInertialSlam::frameTime(std::size_t index) const {
+  const std::lock_guard lock(frames_mutex_);
+  return frames_.at(index).t;
+}
+
+std::optional<SE3> VisualInertialSlam::framePoseUnlocked(const Map& map, std::size_t index) const {
+  const FramePose& f = frames_.at(index);
+  if (!f.reference || !map.hasKeyFrame(*f.reference)) return std::nullopt;
   return map.keyFrame(*f.reference).T_world_imu * f.T_reference_imu;
 }
 
 std::optional<SE3> VisualInertialSlam::propagatedPose(double t) const {
   if (!inertial_initialized_) return std::nullopt;
   const Map& map = atlas_.activeMap();
+  const std::shared_lock lock(map.mutex());
   const KeyFrame* nearest = nullptr;
   for (const auto& [id, kf] : map.keyFrames()) {
     if (!nearest || std::abs(kf.t - t) < std::abs(nearest->t - t)) nearest = &kf;
@@ -613,18 +776,24 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"map_resets", counters_.map_resets},
           {"keyframes_created", counters_.keyframes},
           {"keyframes_in_map", map.keyFrames().size()},
+          {"keyframes_culled", counters_.keyframes_culled},
           {"points_in_map", map.mapPoints().size()},
           {"points_created", counters_.points_created},
           {"points_culled", counters_.points_culled},
+          {"points_fused", counters_.points_fused},
+          {"observations_added_by_fusion", counters_.fusion_observations},
           {"plan_corrections", counters_.plan_corrections},
           {"plan_corrections_ignored", counters_.plan_corrections_ignored},
           {"plan_keyframes_moved", counters_.plan_keyframes_moved},
-          {"inertial_initialized", inertial_initialized_},
+          {"inertial_initialized", inertial_initialized_.load()},
           {"inertial_init_attempts", counters_.inertial_init_attempts},
           {"inertial_scale", counters_.inertial_scale},
+          {"inertial_refined_scales", counters_.refined_scales},
           {"inertial_last_failure", counters_.inertial_failure},
           {"time_extraction_s", counters_.extraction_s},
-          {"time_tracking_s", counters_.tracking_s - counters_.mapping_s},
+          {"time_tracking_s", counters_.tracking_s},
+          {"local_mapping_thread", mapper_.joinable()},
+          {"local_ba_discarded", counters_.local_ba_discarded},
           {"time_local_mapping_s", counters_.mapping_s}};
 }
 

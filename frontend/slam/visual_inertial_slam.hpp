@@ -10,16 +10,24 @@
 // initialized, IMU preintegration from the last keyframe after. A keyframe is made when the tracked
 // points fall below `keyframe_tracked_ratio` of the last keyframe's or `keyframe_max_interval_s` has
 // passed; local mapping then triangulates new points per camera with its covisible neighbours, culls
-// points that tracking rarely finds, and runs local BA (visual before the IMU is initialized, inertial
-// after). The IMU is initialized once the map spans `inertial_init_after_s` (scale, gravity, biases,
-// then a full inertial BA), and refined by full inertial BAs at the `inertial_refine_after_s` marks.
+// points that tracking rarely finds, fuses duplicated points with the neighbours (across cameras too),
+// runs local BA (visual before the IMU is initialized, inertial after) and culls redundant keyframes.
+// The IMU is initialized once the map spans `inertial_init_after_s` (scale, gravity, biases, then a
+// full inertial BA), and refined at the `inertial_refine_after_s` marks (the inertial-only MAP again on
+// the longer map, then a full inertial BA).
 //
 // Every frame gets a pose: tracked frames relative to their reference keyframe (so later optimization
 // of the keyframes carries over, as ORB-SLAM3 records its trajectory), frames before the map tracked
 // against the first map once it exists, frames that cannot be tracked propagated by the IMU from the
 // last keyframe once it is initialized.
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,7 +42,9 @@
 #include "frontend/inertial/inertial_initializer.hpp"
 #include "frontend/initialization/monocular_map_initializer.hpp"
 #include "frontend/map/atlas.hpp"
+#include "frontend/mapping/keyframe_culling.hpp"
 #include "frontend/mapping/local_bundle_adjustment.hpp"
+#include "frontend/mapping/point_fusion.hpp"
 #include "frontend/mapping/temporal_triangulation.hpp"
 #include "frontend/slam/imu_buffer.hpp"
 #include "frontend/tracking/local_map_tracking.hpp"
@@ -47,6 +57,10 @@ struct VisualInertialSlamParams {
   MonocularMapInitializerParams initializer;
   LocalMapTrackingParams tracking;
   TemporalTriangulationParams triangulation;
+  PointFusionParams fusion;
+  bool fuse_points = true;  // off: the no-fusion ablation
+  KeyFrameCullingParams culling;
+  bool cull_keyframes = true;  // off: the no-culling ablation
   LocalBundleAdjustmentParams local_ba;
   InertialInitParams inertial;
   RelocalizationParams relocalization;
@@ -59,6 +73,7 @@ struct VisualInertialSlamParams {
   double relocalization_radius_m = 10.0;
   std::vector<int> cameras;               // rig cameras used; empty = all
   bool parallel_extraction = true;        // one thread per camera (off in the deterministic mode)
+  bool mapping_thread = false;            // local mapping in its own thread (the module's threaded mode)
   double init_window_s = 1.0;             // oldest reference frame of the two-view initialization
   double keyframe_max_interval_s = 0.5;   // ORB-SLAM3 (inertial): at least two keyframes per second
   // Ours: stands in for ORB-SLAM3's "local mapping is idle" condition, which the sequential mode
@@ -71,6 +86,7 @@ struct VisualInertialSlamParams {
   double inertial_init_after_s = 2.0;     // ORB-SLAM3 monocular-inertial
   int inertial_init_min_keyframes = 10;   // ORB-SLAM3
   std::vector<double> inertial_refine_after_s{5.0, 15.0};  // ORB-SLAM3's VIBA 1 and 2
+  bool refine_scale = true;  // inertial-only scale and gravity before those BAs (off: the full BA alone)
   int full_ba_iterations = 20;
   double point_min_found_ratio = 0.25;    // ORB-SLAM3 MapPointCulling
   int max_premap_frames = 300;            // frames kept to be tracked once the first map exists
@@ -107,12 +123,18 @@ struct FramePose {
 class VisualInertialSlam {
  public:
   VisualInertialSlam(const Rig& rig, const VisualInertialSlamParams& params);
+  ~VisualInertialSlam();
+  VisualInertialSlam(const VisualInertialSlam&) = delete;
+  VisualInertialSlam& operator=(const VisualInertialSlam&) = delete;
 
   void addImu(const ImuSample& sample) { imu_.push(sample); }
   double imuLatest() const { return imu_.latest(); }
   // One rig frame at IMU-clock time t; images[c] for rig camera c (empty = camera missing this frame).
   // Call when the IMU covers t.
   void processFrame(double t, const std::vector<cv::Mat>& images);
+  // Returns once the mapping thread has mapped every keyframe given to it (at once without one); rethrows
+  // what failed in it. Call before reading the final poses or the map.
+  void waitForMapping();
 
   // Body pose of frame `index` (in processFrame order) in the SLAM world frame (gravity-aligned once
   // the IMU is initialized), if it has one.
@@ -121,7 +143,7 @@ class VisualInertialSlam {
   // for frames that have no pose of their own (before the map, lost, in a map given up); needs the IMU
   // initialized.
   std::optional<SE3> propagatedPose(double t) const;
-  double frameTime(std::size_t index) const { return frames_.at(index).t; }
+  double frameTime(std::size_t index) const;
   bool inertialInitialized() const { return inertial_initialized_; }
   double inertialInitTime() const { return inertial_init_time_; }
   const Map& map() const { return atlas_.activeMap(); }
@@ -148,7 +170,18 @@ class VisualInertialSlam {
     std::optional<PosePrior> prior;  // once the IMU is initialized
   };
   Prediction predictPose(double t) const;
-  void track(std::size_t index, const RigFrame& frame);
+  struct TrackOutcome {
+    std::optional<KeyFrameId> keyframe;  // made of this frame, to be mapped
+    bool tracked = false;                // false: a keyframe at the IMU's pose while lost
+    bool map_lost = false;               // lost too long: the map is to be given up
+  };
+  void trackAndMap(std::size_t index, const RigFrame& frame);
+  // The caller holds the map's unique lock.
+  TrackOutcome track(std::size_t index, const RigFrame& frame);
+  void setFrame(std::size_t index, const FramePose& pose);
+  std::optional<SE3> framePoseUnlocked(const Map& map, std::size_t index) const;
+  void mappingLoop();
+  void rethrowMappingFailure();
   std::vector<MapPointId> localPoints(const Map& map) const;
   std::vector<MapPointId> pointsNear(const Map& map, const Eigen::Vector3d& position) const;
   bool needKeyFrame(double t, std::size_t inliers) const;
@@ -157,8 +190,13 @@ class VisualInertialSlam {
   void recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void recordKeyFrameView(const Map& map, KeyFrameId keyframe);
   void cullPoints(Map& map, KeyFrameId keyframe);
-  std::vector<KeyFrameId> keyFrameChain(const Map& map, std::size_t max_length) const;
+  // `newest` and its IMU predecessors, at most max_length, oldest first.
+  std::vector<KeyFrameId> keyFrameChain(const Map& map, KeyFrameId newest, std::size_t max_length) const;
   void tryInertialInitialization(Map& map);
+  InertialInitInput inertialInput(const Map& map, const std::vector<KeyFrameId>& chain) const;
+  void applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain, const InertialInitResult& result);
+  void refineInertial(Map& map);
+  void cullKeyFrames(Map& map, KeyFrameId keyframe);
   void fullInertialBundleAdjustment(Map& map);
   void resetMap();
 
@@ -169,7 +207,8 @@ class VisualInertialSlam {
   ImuBuffer imu_;
   Atlas atlas_;
 
-  std::vector<FramePose> frames_;
+  std::vector<FramePose> frames_;  // guarded by frames_mutex_ (local mapping re-references them)
+  mutable std::mutex frames_mutex_;
   std::optional<PendingFrame> init_reference_;
   std::vector<PendingFrame> premap_;
   bool map_ready_ = false;
@@ -178,19 +217,31 @@ class VisualInertialSlam {
   std::size_t last_keyframe_tracked_ = 0;
   // The last two tracked frames, for the motion model before the IMU is initialized.
   std::optional<std::pair<double, SE3>> last_tracked_, before_last_tracked_;
-  bool inertial_initialized_ = false;
-  double inertial_init_time_ = 0.0;
+  std::atomic<bool> inertial_initialized_ = false;
+  std::atomic<double> inertial_init_time_ = 0.0;
+  // Plan corrections applied: a local BA solving while one is applied drops its solution.
+  std::atomic<std::size_t> map_moves_ = 0;
   std::size_t refinements_done_ = 0;
   std::shared_ptr<MapViewMessage> map_view_;
   double last_relocalization_attempt_ = -1e18;
+
+  // Local mapping's thread and its queue of keyframes (threaded mode).
+  std::thread mapper_;
+  mutable std::mutex queue_mutex_;
+  std::condition_variable queue_changed_;
+  std::deque<std::pair<Map*, KeyFrameId>> queue_;
+  bool stop_mapping_ = false;
+  std::exception_ptr mapping_failure_;
 
   struct Counters {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
     std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
+    std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
     double inertial_scale = 0.0;
-    double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;  // tracking_s includes mapping_s
+    std::vector<double> refined_scales;  // each refinement's scale factor
+    double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
   } counters_;
 };

@@ -53,6 +53,7 @@ class VisualInertialSlamModule : public Module {
     if (!context.rig || context.rig->cameras.empty()) throw Error(name(), "", "visual_inertial_slam: the rig has no camera");
     rig_ = context.rig;
     params_.parallel_extraction = !context.deterministic;
+    params_.mapping_thread = !context.deterministic;
     slam_ = std::make_unique<VisualInertialSlam>(*rig_, params_);
     used_ = params_.cameras;
     if (used_.empty()) {
@@ -81,6 +82,7 @@ class VisualInertialSlamModule : public Module {
 
   void finish(Emitter& out) override {
     processReadyFrames(true, out);
+    slam_->waitForMapping();
     dropped_ += pending_.size();
     emitTrajectory(out);
     emitKeyFramePoses(out);

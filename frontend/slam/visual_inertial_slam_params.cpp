@@ -8,6 +8,10 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.initializer = MonocularMapInitializerParams::fromConfig(node.child("initializer", true));
   p.tracking = LocalMapTrackingParams::fromConfig(node.child("tracking", true));
   p.triangulation = TemporalTriangulationParams::fromConfig(node.child("triangulation", true));
+  p.fusion = PointFusionParams::fromConfig(node.child("fusion", true));
+  p.fuse_points = node.get<bool>("fuse_points", p.fuse_points);
+  p.culling = KeyFrameCullingParams::fromConfig(node.child("culling", true));
+  p.cull_keyframes = node.get<bool>("cull_keyframes", p.cull_keyframes);
   p.local_ba = LocalBundleAdjustmentParams::fromConfig(node.child("local_ba", true));
   p.inertial = InertialInitParams::fromConfig(node.child("inertial", true));
   p.relocalization = RelocalizationParams::fromConfig(node.child("relocalization", true));
@@ -28,6 +32,7 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.inertial_init_after_s = node.getInRange<double>("inertial_init_after_s", p.inertial_init_after_s, 0.5, 60.0);
   p.inertial_init_min_keyframes = node.getInRange<int>("inertial_init_min_keyframes", p.inertial_init_min_keyframes, 3, 1000);
   p.inertial_refine_after_s = node.get<std::vector<double>>("inertial_refine_after_s", p.inertial_refine_after_s);
+  p.refine_scale = node.get<bool>("refine_scale", p.refine_scale);
   p.full_ba_iterations = node.getInRange<int>("full_ba_iterations", p.full_ba_iterations, 1, 1000);
   p.point_min_found_ratio = node.getInRange<double>("point_min_found_ratio", p.point_min_found_ratio, 0.0, 1.0);
   p.max_premap_frames = node.getInRange<int>("max_premap_frames", p.max_premap_frames, 0, 100000);

@@ -136,6 +136,12 @@ TEST(VisualInertialSlam, TheThreadedModeTracksTheSameSequence) {
   options.show_progress = false;
   const nlohmann::json report = runPipeline(options);
   EXPECT_GT(report["threads"].get<int>(), 0);
+  // Local mapping ran in its own thread and mapped keyframes.
+  const nlohmann::json& slam = report["modules"]["slam"];
+  EXPECT_TRUE(slam["local_mapping_thread"].get<bool>());
+  EXPECT_GT(slam["points_created"].get<int>(), 1000);
+  EXPECT_GT(slam["points_fused"].get<int>(), 0);
+  EXPECT_TRUE(slam["inertial_initialized"].get<bool>());
   const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_3d.rmse, 0.25);

@@ -109,6 +109,23 @@ TEST(ImuPreintegrator, ReintegrationEqualsFreshIntegration) {
   EXPECT_EQ(pre.biasChange(bias), 0.0);
 }
 
+// Culling a keyframe joins its two IMU links: the joined one predicts the state two intervals on, with
+// the covariance of integrating the whole span at once.
+TEST(ImuPreintegrator, ConcatenationEqualsIntegratingBothIntervals) {
+  const ImuBias bias = someBias();
+  const ImuPreintegrator first = integrated(0.0, 0.3, bias, bias);
+  const ImuPreintegrator second = integrated(0.3, 0.5, bias, someBias());
+  const ImuPreintegrator joined = ImuPreintegrator::concatenate(first, second);
+  const ImuPreintegrator whole = integrated(0.0, 0.5, bias, bias);
+  EXPECT_EQ(joined.measurementCount(), first.measurementCount() + second.measurementCount());
+  EXPECT_NEAR(joined.result().dt, 0.5, 1e-9);
+  EXPECT_LT((joined.result().dp - whole.result().dp).norm(), 1e-9);
+  EXPECT_LT(so3::log(Eigen::Matrix3d(joined.result().dR.transpose() * whole.result().dR)).norm(), 1e-9);
+  EXPECT_LT((joined.result().covariance - whole.result().covariance).norm(), 1e-6 * whole.result().covariance.norm());
+  const NavState predicted = joined.predict(navStateAt(0.0), bias);
+  EXPECT_LT((predicted.p_world - navStateAt(0.5).p_world).norm(), 1e-3);
+}
+
 TEST(ImuPreintegrator, CovarianceMatchesMonteCarlo) {
   // Noisy measurements through the same integrator: the sample covariance of the increments must match
   // the propagated one.

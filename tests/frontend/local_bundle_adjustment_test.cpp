@@ -130,6 +130,37 @@ TEST(LocalBundleAdjustment, RecoversPerturbedPosesAndPointsAndRemovesOutlierObse
   EXPECT_LT(summary.observations_removed, s.outliers.size() + summary.observations / 50);
 }
 
+// The mapping thread's mode: the BA takes the map's locks itself (so the caller must not hold them), and
+// a solve the map moved under is dropped rather than written back.
+TEST(LocalBundleAdjustment, AnUnlockedSolveWritesBackOnlyWhileTheMapStayedPut) {
+  for (const bool moved : {false, true}) {
+    Scene s;
+    const std::vector<KeyFrameId> window(s.keyframes.begin() + 2, s.keyframes.end());
+    KeyFrame& kf = s.map.keyFrame(window.back());
+    kf.T_world_imu = kf.T_world_imu * SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.03, -0.02, 0.01));
+    const SE3 perturbed = kf.T_world_imu;
+    bool asked = false;
+    const UnlockedSolve unlocked{[&] {
+      // Asked under the unique lock: another writer cannot hold it now.
+      EXPECT_FALSE(s.map.mutex().try_lock_shared());
+      asked = true;
+      return !moved;
+    }};
+    const LocalBundleAdjustmentSummary summary = localBundleAdjustment(s.map, window, s.rig, {}, &unlocked);
+    EXPECT_TRUE(asked);
+    EXPECT_EQ(summary.discarded, moved);
+    const double error = (s.map.keyFrame(window.back()).T_world_imu.translation() - s.poses.back().translation()).norm();
+    if (moved) {
+      EXPECT_TRUE(s.map.keyFrame(window.back()).T_world_imu.translation().isApprox(perturbed.translation()));
+    } else {
+      EXPECT_LT(error, 0.005);
+    }
+    // The locks are released afterwards.
+    EXPECT_TRUE(s.map.mutex().try_lock());
+    s.map.mutex().unlock();
+  }
+}
+
 TEST(LocalBundleAdjustment, NeedsSomethingToHoldTheGauge) {
   Map map;
   const Rig rig = test::syntheticRig();

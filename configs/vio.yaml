@@ -10,9 +10,9 @@ modules:
     type: visual_inertial_slam
     params:
       # Frames tracked at most at 15 Hz (every other frame at the Hilti rate of 30 Hz), the others
-      # interpolated: every frame at 30 Hz misses the 2-core budget on the UG1 tour (real-time factor
-      # 1.07). Accuracy against every frame (configs/ablations/vio_every_frame.yaml) is in
-      # benchmarks/results/vio_replays.md: better on three sequences, worse on one. 0 = every frame.
+      # interpolated: every frame at 30 Hz (configs/ablations/vio_every_frame.yaml) is within the 2-core
+      # budget too (real-time factor up to 0.96) but no more accurate on any replay, and leaves no
+      # headroom for the wall and plan modules (benchmarks/results/vio_replays.md). 0 = every frame.
       tracking_rate_hz: 15
       slam:
         cameras: []            # empty = every rig camera; [0] = cam0 only (the one-camera ablation)

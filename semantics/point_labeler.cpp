@@ -20,16 +20,6 @@ PointLabelerParams PointLabelerParams::fromConfig(const ConfigNode& node) {
   return p;
 }
 
-PointLabelState PointLabeler::merge(const PointLabelState& kept, const PointLabelState& merged) const {
-  PointLabelState joined = kept;
-  joined.observations = kept.observations + merged.observations;
-  joined.counter = std::clamp(kept.counter + merged.counter, -params_.saturation, params_.saturation);
-  if (!params_.hysteresis) return joined;
-  if (joined.counter >= params_.flip_margin) joined.wall = true;
-  if (joined.counter <= -params_.flip_margin) joined.wall = false;
-  return joined;
-}
-
 bool PointLabeler::observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
                            const Eigen::Vector3d& viewing_normal_w, PointLabelState* state) const {
   if (label == SemanticClass::Unknown) return false;

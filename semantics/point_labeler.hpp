@@ -44,9 +44,6 @@ class PointLabeler {
   bool observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
                const Eigen::Vector3d& viewing_normal_w, PointLabelState* state) const;
   bool isWall(const PointLabelState& state) const;
-  // One point's state from two that turned out to be the same point (the SLAM fused them): the
-  // evidence adds up (saturated); between the flip margins the kept point's label stays.
-  PointLabelState merge(const PointLabelState& kept, const PointLabelState& merged) const;
 
   const PointLabelerParams& params() const { return params_; }
 

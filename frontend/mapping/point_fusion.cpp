@@ -39,9 +39,7 @@ void fuseInto(Map& map, KeyFrameId target, const std::vector<MapPointId>& points
       } else if (*present != point) {
         // ORB-SLAM3 keeps the point with more observations.
         const bool keep_present = map.mapPoint(*present).observations.size() >= map.mapPoint(point).observations.size();
-        const MapPointId from = keep_present ? point : *present, into = keep_present ? *present : point;
-        map.replaceMapPoint(from, into, rig);
-        counts.merges.emplace_back(from, into);
+        map.replaceMapPoint(keep_present ? point : *present, keep_present ? *present : point, rig);
         ++counts.merged;
       }
     }

@@ -97,21 +97,6 @@ TEST(WallDetector, FindsTheFourWallsOfARoomAndNothingElse) {
   }
 }
 
-TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
-  WallDetector detector{WallDetectorParams{}};
-  const Eigen::Vector3d point(3.0, 0.0, 1.5), camera(0.0, 0.0, 1.3);
-  const Eigen::Vector3d view = (camera - point).normalized();
-  std::vector<LabelledObservation> seen;
-  for (int i = 0; i < 4; ++i) seen.push_back({7, point, camera, view, SemanticClass::Wall});
-  seen.push_back({9, point, camera, view, SemanticClass::Wall});
-  detector.observe(seen);
-  EXPECT_TRUE(detector.isWallPoint(7));
-  EXPECT_FALSE(detector.isWallPoint(9));  // withheld
-  detector.mergePoints({{7, 9}, {42, 9}});  // 42 was never labelled
-  EXPECT_FALSE(detector.isWallPoint(7));
-  EXPECT_TRUE(detector.isWallPoint(9));
-}
-
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
       "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04}\ntrack: {confirm_fits: 4}\nlocal_radius_m: 6\n", "w.yaml");

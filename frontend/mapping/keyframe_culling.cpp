@@ -68,14 +68,14 @@ std::vector<KeyFrameId> cullRedundantKeyFrames(Map& map, KeyFrameId current, con
     const KeyFrame& kf = map.keyFrame(id);
     KeyFrame* next = successor(map, id);
     if (!kf.previous || !map.hasKeyFrame(*kf.previous) || !next || !kf.preintegration || !next->preintegration) continue;
-    if (!redundant(map, kf, params)) continue;
     const KeyFrame& previous = map.keyFrame(*kf.previous);
     const double link = next->t - previous.t;
     const bool still = !state.imu_refined &&
                        (kf.T_world_imu.translation() - previous.T_world_imu.translation()).norm() < params.still_distance_m;
     const bool short_enough = link < params.max_link_recent_s ||
                               (((state.imu_initialized && id < window_start) || still) && link < params.max_link_s);
-    if (!short_enough) continue;
+    // The cheap link test first: it rejects most candidates of the recent window.
+    if (!short_enough || !redundant(map, kf, params)) continue;
     next->preintegration = std::make_shared<ImuPreintegrator>(ImuPreintegrator::concatenate(*kf.preintegration, *next->preintegration));
     if (before_erase) before_erase(id, previous.id);
     map.eraseKeyFrame(id);

@@ -46,6 +46,7 @@ struct MapViewObservation {
 struct MapViewPoint {
   std::uint64_t point = 0;
   Eigen::Vector3d position_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_w = Eigen::Vector3d::Zero();  // the point's mean viewing direction (point to cameras)
 };
 
 // Topic "map_view": what one tracked frame did to the SLAM's map (t = IMU clock), for modules that follow

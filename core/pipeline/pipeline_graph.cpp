@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <ctime>
 #include <deque>
 #include <mutex>
 #include <set>
@@ -15,9 +16,26 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
+
+// Times one call of a module on the calling thread: wall-clock (busy) and that thread's CPU time, which,
+// unlike the wall-clock, does not grow when more threads than cores compete.
+class CallTimer {
+ public:
+  CallTimer() : wall_(Clock::now()), cpu_(threadCpuSeconds()) {}
+  void addTo(double* busy_s, double* cpu_s) const {
+    *busy_s += std::chrono::duration<double>(Clock::now() - wall_).count();
+    *cpu_s += threadCpuSeconds() - cpu_;
+  }
+
+ private:
+  Clock::time_point wall_;
+  double cpu_;
+};
 
 std::string typeLabel(const std::type_index& type) { return type.name(); }
 
@@ -103,6 +121,7 @@ nlohmann::json PipelineGraph::moduleReports() const {
     nlohmann::json entry = node.module->report();
     entry["type"] = node.type;
     entry["time_s"] = node.busy_s;
+    entry["cpu_s"] = node.cpu_s;
     reports[node.module->name()] = entry;
   }
   return reports;
@@ -143,27 +162,27 @@ void PipelineGraph::runSequential(bool show_progress) {
       Delivery delivery = std::move(queue.front());
       queue.pop_front();
       Node& node = nodes_[delivery.node];
-      const auto start = Clock::now();
+      const CallTimer timer;
       node.module->process(delivery.topic, delivery.message, emitter);
-      node.busy_s += secondsSince(start);
+      timer.addTo(&node.busy_s, &node.cpu_s);
     }
   };
 
   ProgressBar progress(show_progress, source_->sequenceDuration());
   Node& source_node = nodes_[source_index_];
   while (true) {
-    const auto start = Clock::now();
+    const CallTimer timer;
     const bool more = source_->produce(emitter);
-    source_node.busy_s += secondsSince(start);
+    timer.addTo(&source_node.busy_s, &source_node.cpu_s);
     drain();
     progress.update(source_->progress());
     if (!more) break;
   }
   progress.done();
   for (Node& node : nodes_) {
-    const auto start = Clock::now();
+    const CallTimer timer;
     node.module->finish(emitter);
-    node.busy_s += secondsSince(start);
+    timer.addTo(&node.busy_s, &node.cpu_s);
     drain();
   }
 }
@@ -254,14 +273,14 @@ void PipelineGraph::runThreaded(bool show_progress) {
     workers.emplace_back([&, i] {
       Delivery delivery;
       while (queues[i].pop(&delivery)) {
-        const auto start = Clock::now();
+        const CallTimer timer;
         try {
           nodes_[i].module->process(delivery.topic, delivery.message, emitter);
         } catch (...) {
           std::lock_guard<std::mutex> lock(failure_mutex);
           if (!failure) failure = std::current_exception();
         }
-        nodes_[i].busy_s += secondsSince(start);
+        timer.addTo(&nodes_[i].busy_s, &nodes_[i].cpu_s);
         in_flight.fetch_sub(1);
         settle();
       }
@@ -283,9 +302,9 @@ void PipelineGraph::runThreaded(bool show_progress) {
     bool more = true;
     while (more && !failed()) {
       waitUntil(kMaxInFlight);
-      const auto start = Clock::now();
+      const CallTimer timer;
       more = source_->produce(emitter);
-      source_node.busy_s += secondsSince(start);
+      timer.addTo(&source_node.busy_s, &source_node.cpu_s);
       progress.update(source_->progress());
     }
     progress.done();
@@ -293,9 +312,9 @@ void PipelineGraph::runThreaded(bool show_progress) {
     for (Node& node : nodes_) {
       waitUntil(0);
       if (failed()) break;
-      const auto start = Clock::now();
+      const CallTimer timer;
       node.module->finish(emitter);
-      node.busy_s += secondsSince(start);
+      timer.addTo(&node.busy_s, &node.cpu_s);
     }
     waitUntil(0);
   } catch (...) {

@@ -25,7 +25,8 @@ class PipelineGraph {
 
   SourceModule& source() const { return *source_; }
   std::vector<std::string> moduleNames() const;
-  // Per-module time spent in process()/finish(), seconds, and each module's own report.
+  // Per-module time spent in process()/finish(), seconds: wall-clock (`time_s`) and CPU time of the thread
+  // that called it (`cpu_s`; threads a module starts itself are not counted), and each module's own report.
   nlohmann::json moduleReports() const;
 
  private:
@@ -33,6 +34,7 @@ class PipelineGraph {
     std::unique_ptr<Module> module;
     std::string type;
     double busy_s = 0.0;
+    double cpu_s = 0.0;
   };
   struct Subscription {
     std::size_t node;

@@ -44,6 +44,13 @@ double peakRssMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is KiB on Linux
 }
 
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 Rig resolveRig(const std::string& dataset_dir, const std::string& calibration, const std::string& imu,
                const std::string& masks) {
   if (!calibration.empty()) {
@@ -108,6 +115,7 @@ nlohmann::json runPipeline(const RunOptions& options) {
   spdlog::info("running {} modules ({}) on {}", graph.moduleNames().size(),
                threads == 0 ? "deterministic, single thread" : std::to_string(threads) + " threads", dataset_dir);
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start_s = processCpuSeconds();
   graph.start(context);
   graph.run(threads, options.show_progress);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -117,6 +125,7 @@ nlohmann::json runPipeline(const RunOptions& options) {
   nlohmann::json report;
   report["sequence_duration_s"] = duration_s;
   report["wall_time_s"] = wall_s;
+  report["cpu_time_s"] = processCpuSeconds() - cpu_start_s;  // all threads, user + system
   report["realtime_factor"] = duration_s > 0.0 ? wall_s / duration_s : 0.0;
   report["peak_rss_mb"] = peakRssMb();
   report["frames"] = graph.source().framesProduced();

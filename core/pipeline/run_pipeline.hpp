@@ -28,5 +28,7 @@ Rig resolveRig(const std::string& dataset_dir, const std::string& calibration, c
 
 // Peak resident set size of this process, MiB.
 double peakRssMb();
+// User + system CPU time of the whole process so far (all threads).
+double processCpuSeconds();
 
 }  // namespace mvp

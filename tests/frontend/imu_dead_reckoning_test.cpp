@@ -54,6 +54,14 @@ TEST(ImuDeadReckoning, FollowsExactImuBackwardsAndForwardsFromTheAnchor) {
   EXPECT_EQ(report["initializer"], "none");
   EXPECT_GT(report["sequence_duration_s"].get<double>(), 9.9);
   EXPECT_GT(report["peak_rss_mb"].get<double>(), 0.0);
+  // Per-module CPU time is that of the calling thread, so the modules' sum cannot exceed the process's.
+  double module_cpu_s = 0.0;
+  for (const auto& [name, module] : report["modules"].items()) {
+    EXPECT_GE(module["cpu_s"].get<double>(), 0.0) << name;
+    module_cpu_s += module["cpu_s"].get<double>();
+  }
+  EXPECT_GT(module_cpu_s, 0.0);
+  EXPECT_LE(module_cpu_s, report["cpu_time_s"].get<double>() + 0.01);
   EXPECT_TRUE(std::filesystem::exists(dir + "/run/config.yaml"));
   EXPECT_EQ(readJsonFile(dir + "/run/run.json")["frames"], report["frames"]);
 }

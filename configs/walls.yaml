@@ -4,6 +4,11 @@
 description: visual-inertial SLAM with wall detection (no floor plan)
 base: vio.yaml
 modules:
+  - name: slam
+    params:
+      # Keyframe views list the points of every keyframe within 10 m (the wall fit's radius), so a wall
+      # mapped on an earlier pass adds its points to this one's fit.
+      slam: {map_view_radius_m: 10.0}
   - name: walls
     type: wall_detection
     params:

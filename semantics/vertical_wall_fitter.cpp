@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 namespace mvp {
 namespace {
@@ -57,6 +58,22 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
   return {inliers.begin() + static_cast<long>(best_begin), inliers.begin() + static_cast<long>(best_end)};
 }
 
+// Median angle between the run's viewing directions, made horizontal, and the line's normal (either side);
+// points without a direction (zero) are left out, and with none the test passes (0).
+double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>& directions,
+                          const std::vector<std::size_t>& run) {
+  std::vector<double> angles;
+  angles.reserve(run.size());
+  for (std::size_t i : run) {
+    const Eigen::Vector2d d = directions[i].head<2>();
+    if (d.norm() < 1e-9) continue;
+    angles.push_back(std::acos(std::min(1.0, std::abs(line.normal.dot(d.normalized())))) * 180.0 / M_PI);
+  }
+  if (angles.empty()) return 0.0;
+  std::nth_element(angles.begin(), angles.begin() + static_cast<long>(angles.size() / 2), angles.end());
+  return angles[angles.size() / 2];
+}
+
 FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t> run,
                     const Eigen::Vector3d& viewpoint) {
   Line2 line = fitted;
@@ -77,6 +94,8 @@ FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& poi
   wall.p0 = foot + s_min * along;
   wall.p1 = foot + s_max * along;
   wall.rms_m = std::sqrt(squares / static_cast<double>(run.size()));
+  const Eigen::Vector2d ray = 0.5 * (wall.p0 + wall.p1) - viewpoint.head<2>();
+  wall.incidence_deg = std::acos(std::min(1.0, std::abs(line.normal.dot(ray.normalized())))) * 180.0 / M_PI;
   wall.inliers = std::move(run);
   return wall;
 }
@@ -89,6 +108,8 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
   p.iterations = node.getInRange<int>("iterations", p.iterations, 1, 100000);
   p.min_inliers = node.getInRange<int>("min_inliers", p.min_inliers, 2, 1000000);
   p.min_length_m = node.getInRange<double>("min_length_m", p.min_length_m, 0.0, 1000.0);
+  p.max_incidence_deg = node.getInRange<double>("max_incidence_deg", p.max_incidence_deg, 0.0, 90.0);
+  p.max_view_angle_deg = node.getInRange<double>("max_view_angle_deg", p.max_view_angle_deg, 0.0, 90.0);
   p.max_gap_m = node.getInRange<double>("max_gap_m", p.max_gap_m, 0.0, 1000.0);
   p.contiguity_check = node.get<bool>("contiguity_check", p.contiguity_check);
   p.min_sample_separation_m = node.getInRange<double>("min_sample_separation_m", p.min_sample_separation_m, 0.0, 100.0);
@@ -99,7 +120,11 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
 }
 
 std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
-                                         const WallFitParams& params) {
+                                         const WallFitParams& params,
+                                         const std::vector<Eigen::Vector3d>& viewing_directions) {
+  if (!viewing_directions.empty() && viewing_directions.size() != points.size()) {
+    throw std::invalid_argument("fitVerticalWalls: one viewing direction per point");
+  }
   std::vector<std::size_t> remaining(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) remaining[i] = i;
   std::mt19937_64 rng(params.seed);
@@ -141,9 +166,13 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
       ++rejections;
       continue;
     }
-    FittedWall wall = describe(fitLine(points, run), points, run, viewpoint);
+    const Line2 segment = fitLine(points, run);
+    const double view_angle_deg = viewing_directions.empty() ? 0.0 : medianViewAngleDeg(segment, viewing_directions, run);
+    FittedWall wall = describe(segment, points, run, viewpoint);
+    wall.view_angle_deg = view_angle_deg;
     setAside(wall.inliers);
-    if (run.size() < static_cast<std::size_t>(params.min_inliers) || (wall.p1 - wall.p0).norm() < params.min_length_m) {
+    if (run.size() < static_cast<std::size_t>(params.min_inliers) || (wall.p1 - wall.p0).norm() < params.min_length_m ||
+        view_angle_deg > params.max_view_angle_deg || wall.incidence_deg > params.max_incidence_deg) {
       ++rejections;
       continue;
     }

@@ -18,8 +18,16 @@ namespace mvp {
 struct WallFitParams {
   double inlier_threshold_m = 0.05;  // MSAC threshold on the distance to the plane
   int iterations = 300;              // hypotheses per wall
-  int min_inliers = 20;              // points of one contiguous segment
+  int min_inliers = 12;              // points of one contiguous segment
   double min_length_m = 1.0;         // extent of the segment along the wall
+  // The segment's points must have been seen from in front of it: the median angle between their mean
+  // viewing direction (horizontal) and the wall's normal must stay below this. Depth errors smear a
+  // structure's points along the rays that triangulated them, into lines that point at the cameras:
+  // seen edge-on, they are not walls.
+  double max_view_angle_deg = 60.0;
+  // The same from the fitting keyframe: the angle between the normal and the ray from the viewpoint to
+  // the segment's midpoint. A true wall seen edge-on now is fitted again from a better place.
+  double max_incidence_deg = 75.0;
   double max_gap_m = 0.6;            // a larger gap between consecutive inliers splits the segment
   bool contiguity_check = true;      // off: all inliers form the wall, whatever their gaps
   double min_sample_separation_m = 0.3;  // two-point samples closer than this define no direction
@@ -38,11 +46,15 @@ struct FittedWall {
   double z_min = 0.0, z_max = 0.0;
   std::vector<std::size_t> inliers;  // indices into the fitted points
   double rms_m = 0.0;
+  double incidence_deg = 0.0;   // angle between the normal and the ray from the viewpoint to the midpoint
+  double view_angle_deg = 0.0;  // median angle between the inliers' viewing directions and the normal (0 without them)
 };
 
 // `points`: wall-labelled points, world frame with z up. `viewpoint`: a position on the free side of the
-// walls (the keyframe's camera), used to orient normals.
+// walls (the keyframe's camera), used to orient normals. `viewing_directions`: each point's mean viewing
+// direction (point to cameras) for the view-angle test; empty = no test, a zero direction is unknown.
 std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
-                                         const WallFitParams& params);
+                                         const WallFitParams& params,
+                                         const std::vector<Eigen::Vector3d>& viewing_directions = {});
 
 }  // namespace mvp

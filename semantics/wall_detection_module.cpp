@@ -194,7 +194,7 @@ class WallDetectionModule : public Module {
     const auto started = Clock::now();
     std::vector<MapPointPosition> points;
     points.reserve(view.local_points.size());
-    for (const MapViewPoint& p : view.local_points) points.push_back({p.point, p.position_w});
+    for (const MapViewPoint& p : view.local_points) points.push_back({p.point, p.position_w, p.normal_w});
     // The keyframe's own sight lines (its frame's matched points) for the occlusion check.
     std::vector<SightLine> sight_lines;
     sight_lines.reserve(view.observations.size());

@@ -27,14 +27,16 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
                                                const Eigen::Vector3d& camera_w,
                                                const std::vector<MapPointPosition>& local_points,
                                                const std::vector<SightLine>& sight_lines) {
-  std::vector<Eigen::Vector3d> wall_points;
+  std::vector<Eigen::Vector3d> wall_points, viewing_directions;
   for (const MapPointPosition& p : local_points) {
     if ((p.position_w - camera_w).head<2>().norm() > params_.local_radius_m) continue;
-    if (isWallPoint(p.point)) wall_points.push_back(p.position_w);
+    if (!isWallPoint(p.point)) continue;
+    wall_points.push_back(p.position_w);
+    viewing_directions.push_back(p.viewing_normal_w);
   }
   WallFitParams fit = params_.fit;
   fit.seed = params_.fit.seed + keyframe;  // deterministic per keyframe, not the same draws every time
-  std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit);
+  std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit, viewing_directions);
   seen_through_ += std::erase_if(walls, [&](const FittedWall& w) { return isSeenThrough(w, sight_lines, params_.occlusion); });
   tracker_.update(keyframe, T_world_body, walls);
   return walls;

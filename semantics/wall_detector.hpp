@@ -38,6 +38,7 @@ struct LabelledObservation {
 struct MapPointPosition {
   std::uint64_t point = 0;
   Eigen::Vector3d position_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d viewing_normal_w = Eigen::Vector3d::Zero();  // mean viewing direction; zero = unknown
 };
 
 class WallDetector {

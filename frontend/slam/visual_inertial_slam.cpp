@@ -287,10 +287,10 @@ VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
   return {SE3(T1.rotation() * dR, p), std::nullopt};
 }
 
-std::vector<MapPointId> VisualInertialSlam::pointsNear(const Map& map, const Eigen::Vector3d& position) const {
+std::vector<MapPointId> VisualInertialSlam::pointsNear(const Map& map, const Eigen::Vector3d& position, double radius_m) const {
   std::set<MapPointId> points;
   for (const auto& [id, kf] : map.keyFrames()) {
-    if ((kf.T_world_imu.translation() - position).norm() > params_.relocalization_radius_m) continue;
+    if ((kf.T_world_imu.translation() - position).norm() > radius_m) continue;
     for (const auto& camera : kf.points) {
       for (const auto& point : camera) {
         if (point && map.hasMapPoint(*point)) points.insert(*point);
@@ -336,7 +336,7 @@ VisualInertialSlam::TrackOutcome VisualInertialSlam::track(std::size_t index, co
         frame.t - last_relocalization_attempt_ >= params_.relocalization_interval_s) {
       last_relocalization_attempt_ = frame.t;
       ++counters_.relocalization_attempts;
-      std::vector<MapPointId> candidates = pointsNear(map, predicted.translation());
+      std::vector<MapPointId> candidates = pointsNear(map, predicted.translation(), params_.relocalization_radius_m);
       RelocalizationResult relocalized =
           relocalize(map, candidates, frame.cameras, rig_, params_.relocalization, tracking);
       spdlog::debug("relocalization at t={:.2f}: {} candidates, {} matches, {} RANSAC inliers: {}", frame.t,
@@ -434,8 +434,10 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   map_view_->keyframe = keyframe;
   map_view_->inertial = inertial_initialized_;
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
-  for (const MapPointId id : localPoints(map)) {
-    if (map.hasMapPoint(id)) map_view_->local_points.push_back({id, map.mapPoint(id).position});
+  const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
+  for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
+                                                              : localPoints(map)) {
+    if (map.hasMapPoint(id)) map_view_->local_points.push_back({id, map.mapPoint(id).position, map.mapPoint(id).normal});
   }
   for (const auto& [id, kf] : map.keyFrames()) map_view_->keyframe_poses.emplace_back(id, kf.T_world_imu);
   for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe, kCovisibilityMinShared)) map_view_->covisible.push_back(id);

@@ -71,6 +71,10 @@ struct VisualInertialSlamParams {
   bool relocalize = true;
   double relocalization_interval_s = 0.25;
   double relocalization_radius_m = 10.0;
+  // A keyframe's map view lists the local map's points (0) or, when positive, the points of every
+  // keyframe within this distance of it: followers that fit structure (the wall module) then see what
+  // earlier passes mapped, not only the tracking window.
+  double map_view_radius_m = 0.0;
   std::vector<int> cameras;               // rig cameras used; empty = all
   bool parallel_extraction = true;        // one thread per camera (off in the deterministic mode)
   bool mapping_thread = false;            // local mapping in its own thread (the module's threaded mode)
@@ -183,7 +187,8 @@ class VisualInertialSlam {
   void mappingLoop();
   void rethrowMappingFailure();
   std::vector<MapPointId> localPoints(const Map& map) const;
-  std::vector<MapPointId> pointsNear(const Map& map, const Eigen::Vector3d& position) const;
+  // The points of the keyframes within `radius_m` of `position`.
+  std::vector<MapPointId> pointsNear(const Map& map, const Eigen::Vector3d& position, double radius_m) const;
   bool needKeyFrame(double t, std::size_t inliers) const;
   KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void localMapping(Map& map, KeyFrameId keyframe);

@@ -18,6 +18,7 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.relocalize = node.get<bool>("relocalize", p.relocalize);
   p.relocalization_interval_s = node.getInRange<double>("relocalization_interval_s", p.relocalization_interval_s, 0.0, 60.0);
   p.relocalization_radius_m = node.getInRange<double>("relocalization_radius_m", p.relocalization_radius_m, 0.1, 1000.0);
+  p.map_view_radius_m = node.getInRange<double>("map_view_radius_m", p.map_view_radius_m, 0.0, 1000.0);
   p.cameras = node.get<std::vector<int>>("cameras", p.cameras);
   for (const int c : p.cameras) {
     if (c < 0 || c > 16) node.fail("cameras", "camera indices must lie in [0, 16]");

@@ -79,6 +79,40 @@ TEST(VerticalWallFitter, ScatteredPointsOnALineAreNoWall) {
   EXPECT_TRUE(fitVerticalWalls({}, {0, 3, 1.3}, WallFitParams{}).empty());
 }
 
+TEST(VerticalWallFitter, ALineOfPointsSeenEdgeOnIsNoWall) {
+  // A structure's points smeared in depth along the camera's rays: a line through the camera at (0, 0),
+  // every point seen along it.
+  std::mt19937 rng(9);
+  std::vector<Eigen::Vector3d> points, directions;
+  addWall({2, 0.5}, {6, 1.5}, 60, 0.01, rng, &points);
+  for (const Eigen::Vector3d& p : points) directions.push_back(-p.normalized());
+  const Eigen::Vector3d viewpoint(0, -1, 1.3);
+  WallFitParams no_test;
+  no_test.max_view_angle_deg = 90.0;
+  no_test.max_incidence_deg = 90.0;
+  WallFitParams params = no_test;
+  params.max_view_angle_deg = 75.0;
+  ASSERT_EQ(fitVerticalWalls(points, viewpoint, no_test, directions).size(), 1u);
+  EXPECT_TRUE(fitVerticalWalls(points, viewpoint, params, directions).empty());
+  // Without viewing directions there is no test.
+  EXPECT_EQ(fitVerticalWalls(points, viewpoint, params).size(), 1u);
+  // From a keyframe on the line itself the fit is seen edge-on, whatever the points' directions.
+  WallFitParams from_keyframe = no_test;
+  from_keyframe.max_incidence_deg = 75.0;
+  EXPECT_EQ(fitVerticalWalls(points, {3, 3, 1.3}, from_keyframe).size(), 1u);
+  EXPECT_TRUE(fitVerticalWalls(points, {0, 0, 1.3}, from_keyframe).empty());
+  // A wall seen from in front, at up to 60 deg off its normal, passes.
+  std::vector<Eigen::Vector3d> wall, seen;
+  addWall({0, 3}, {6, 3}, 60, 0.01, rng, &wall);
+  std::uniform_real_distribution<double> angle(-M_PI / 3, M_PI / 3);
+  for (std::size_t i = 0; i < wall.size(); ++i) seen.emplace_back(std::sin(angle(rng)), -std::cos(angle(rng)), 0.1);
+  const auto walls = fitVerticalWalls(wall, {3, 0, 1.3}, params, seen);
+  ASSERT_EQ(walls.size(), 1u);
+  EXPECT_LT(walls[0].view_angle_deg, 60.0);
+  seen.pop_back();
+  EXPECT_THROW(fitVerticalWalls(wall, {3, 0, 1.3}, params, seen), std::invalid_argument);
+}
+
 TEST(VerticalWallFitter, AFailedBestPlaneDoesNotEndTheSearch) {
   // A dense, 0.5 m short patch of collinear points (a door frame's edge) holds more inliers than the
   // real wall beside it, so its plane is the best one; too short to be a wall, it must not hide the wall.

@@ -5,6 +5,10 @@ configs/ablations/walls_filters.yaml scored on the same maps. Writes a JSON and 
 
   python3 scripts/walls_benchmark.py [--suite benchmarks/suites/walls_replays.yaml] [--build build]
       [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/walls_replays] [--scenarios a,b] [--reuse-runs]
+      [--deterministic]
+
+--deterministic runs single-threaded (pipeline.threads 0): the same map on every call, for comparing
+variants across ablation configs (run folders get a __deterministic suffix).
 """
 import argparse
 import json
@@ -32,9 +36,9 @@ def pooled(scores):
             "recall": tp / (tp + fn) if tp + fn else 0.0}
 
 
-def run_once(binary, config, data, run_dir, reuse):
+def run_once(binary, config, data, run_dir, reuse, mode):
     if not (reuse and (run_dir / "run.json").exists()):
-        run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress"])
+        run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress", *mode])
     return json.loads((run_dir / "run.json").read_text())
 
 
@@ -59,6 +63,7 @@ def main():
     parser.add_argument("--scenarios", default="", help="comma-separated subset of the suite's scenarios")
     parser.add_argument("--ablation", default="", help="ablation config (default: the suite's)")
     parser.add_argument("--reuse-runs", action="store_true", help="keep run folders that already hold run.json")
+    parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -69,19 +74,24 @@ def main():
     binary = pathlib.Path(args.build) / "bin" / "mvp_slam"
     cache = pathlib.Path(args.cache)
 
+    mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
+    suffix = "__deterministic" if args.deterministic else ""
     shipped, ablated = [], {name: [] for name in variants}
     for scenario in scenarios:
         data = dataset(binary, cache, scenario)
-        run_dir = cache / "runs" / f"{scenario}__walls"
-        run_json = run_once(binary, config, data, run_dir, args.reuse_runs)
+        run_dir = cache / "runs" / f"{scenario}__walls{suffix}"
+        run_json = run_once(binary, config, data, run_dir, args.reuse_runs, mode)
         report = evaluate(binary, data, run_dir, pathlib.Path("walls.json"))
         walls = run_json["modules"]["walls"]
         shipped.append({"scenario": scenario, **wall_scores(report), "ape_3d_mean_m": report["ape_3d"]["mean_m"],
                         "wall_module_time_s": walls["time_s"], "run_time_s": run_json["wall_time_s"],
                         "wall_module_share": walls["time_s"] / run_json["wall_time_s"],
+                        # CPU shares do not grow with contention: the module's thread CPU over the process's
+                        "wall_module_cpu_s": walls["cpu_s"], "run_cpu_s": run_json["cpu_time_s"],
+                        "wall_module_cpu_share": walls["cpu_s"] / run_json["cpu_time_s"],
                         "realtime_factor": run_json["realtime_factor"], "keyframes_fitted": walls["keyframes_fitted"]})
-        ablation_dir = cache / "runs" / f"{scenario}__{ablation.stem}"
-        run_once(binary, ablation, data, ablation_dir, args.reuse_runs)
+        ablation_dir = cache / "runs" / f"{scenario}__{ablation.stem}{suffix}"
+        run_once(binary, ablation, data, ablation_dir, args.reuse_runs, mode)
         for name, file in variants.items():
             ablated[name].append({"scenario": scenario, **wall_scores(evaluate(binary, data, ablation_dir, pathlib.Path(file)))})
 
@@ -92,16 +102,17 @@ def main():
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
 
-    lines = [f"Shipped `{config.relative_to(ROOT)}`, threaded:", "",
-             "| scenario | TP | FP | FN | dup. | precision | recall | wall module time / run time | APE 3D mean (m) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = [f"Shipped `{config.relative_to(ROOT)}`, {'deterministic' if args.deterministic else 'threaded'}:", "",
+             "| scenario | TP | FP | FN | dup. | precision | recall | wall module time / run time | wall module CPU / run CPU | APE 3D mean (m) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in shipped:
         lines.append(f"| {r['scenario']} | {r['tp']} | {r['fp']} | {r['fn']} | {r['duplicates']} | {r['precision']:.3f} | "
                      f"{r['recall']:.3f} | {r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
+                     f"{r['wall_module_cpu_s']:.1f} / {r['run_cpu_s']:.1f} s ({100 * r['wall_module_cpu_share']:.1f} %) | "
                      f"{r['ape_3d_mean_m']:.3f} |")
     p = result["shipped_pooled"]
     f = result["shipped_pooled_per_face"]
-    lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | |", "",
+    lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | | |", "",
               f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
               f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",
               f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios:", "",

@@ -16,12 +16,12 @@ modules:
       segmenter: {type: dataset_labels}
       file: walls_gap_1m.json
       fit: {max_gap_m: 1.0}
-  - name: walls_min_inliers_12   # a wall segment needs 12 points instead of 20
+  - name: walls_min_inliers_20   # a wall segment needs 20 points instead of 12
     type: wall_detection
     params:
       segmenter: {type: dataset_labels}
-      file: walls_min_inliers_12.json
-      fit: {min_inliers: 12}
+      file: walls_min_inliers_20.json
+      fit: {min_inliers: 20}
   - name: walls_confirm_2   # confirmed after 2 keyframes' fits instead of 3
     type: wall_detection
     params:

@@ -58,7 +58,12 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
   return {inliers.begin() + static_cast<long>(best_begin), inliers.begin() + static_cast<long>(best_end)};
 }
 
-// Median angle between the run's viewing directions, made horizontal, and the line's normal (either side);
+// Angle between a horizontal direction (any length) and the line's normal, either side, in [0, 90] deg.
+double angleToNormalDeg(const Line2& line, const Eigen::Vector2d& direction) {
+  return std::acos(std::min(1.0, std::abs(line.normal.dot(direction.normalized())))) * 180.0 / M_PI;
+}
+
+// Median angle between the run's viewing directions, made horizontal, and the line's normal;
 // points without a direction (zero) are left out, and with none the test passes (0).
 double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>& directions,
                           const std::vector<std::size_t>& run) {
@@ -67,7 +72,7 @@ double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>&
   for (std::size_t i : run) {
     const Eigen::Vector2d d = directions[i].head<2>();
     if (d.norm() < 1e-9) continue;
-    angles.push_back(std::acos(std::min(1.0, std::abs(line.normal.dot(d.normalized())))) * 180.0 / M_PI);
+    angles.push_back(angleToNormalDeg(line, d));
   }
   if (angles.empty()) return 0.0;
   std::nth_element(angles.begin(), angles.begin() + static_cast<long>(angles.size() / 2), angles.end());
@@ -75,7 +80,7 @@ double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>&
 }
 
 FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t> run,
-                    const Eigen::Vector3d& viewpoint) {
+                    const Eigen::Vector3d& viewpoint, const std::vector<Eigen::Vector3d>& viewing_directions) {
   Line2 line = fitted;
   if (line.residual(viewpoint) < 0) line = {-line.normal, -line.distance};  // normal towards the free side
   const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
@@ -94,8 +99,8 @@ FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& poi
   wall.p0 = foot + s_min * along;
   wall.p1 = foot + s_max * along;
   wall.rms_m = std::sqrt(squares / static_cast<double>(run.size()));
-  const Eigen::Vector2d ray = 0.5 * (wall.p0 + wall.p1) - viewpoint.head<2>();
-  wall.incidence_deg = std::acos(std::min(1.0, std::abs(line.normal.dot(ray.normalized())))) * 180.0 / M_PI;
+  wall.incidence_deg = angleToNormalDeg(line, 0.5 * (wall.p0 + wall.p1) - viewpoint.head<2>());
+  if (!viewing_directions.empty()) wall.view_angle_deg = medianViewAngleDeg(line, viewing_directions, run);
   wall.inliers = std::move(run);
   return wall;
 }
@@ -166,13 +171,10 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
       ++rejections;
       continue;
     }
-    const Line2 segment = fitLine(points, run);
-    const double view_angle_deg = viewing_directions.empty() ? 0.0 : medianViewAngleDeg(segment, viewing_directions, run);
-    FittedWall wall = describe(segment, points, run, viewpoint);
-    wall.view_angle_deg = view_angle_deg;
+    FittedWall wall = describe(fitLine(points, run), points, run, viewpoint, viewing_directions);
     setAside(wall.inliers);
     if (run.size() < static_cast<std::size_t>(params.min_inliers) || (wall.p1 - wall.p0).norm() < params.min_length_m ||
-        view_angle_deg > params.max_view_angle_deg || wall.incidence_deg > params.max_incidence_deg) {
+        wall.view_angle_deg > params.max_view_angle_deg || wall.incidence_deg > params.max_incidence_deg) {
       ++rejections;
       continue;
     }

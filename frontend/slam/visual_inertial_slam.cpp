@@ -437,7 +437,9 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
                                                               : localPoints(map)) {
-    if (map.hasMapPoint(id)) map_view_->local_points.push_back({id, map.mapPoint(id).position, map.mapPoint(id).normal});
+    if (!map.hasMapPoint(id)) continue;
+    const MapPoint& point = map.mapPoint(id);
+    map_view_->local_points.push_back({id, point.position, point.normal});
   }
   for (const auto& [id, kf] : map.keyFrames()) map_view_->keyframe_poses.emplace_back(id, kf.T_world_imu);
   for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe, kCovisibilityMinShared)) map_view_->covisible.push_back(id);

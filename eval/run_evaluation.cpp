@@ -1,5 +1,6 @@
 #include "eval/run_evaluation.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +9,7 @@
 #include "core/pipeline/run_pipeline.hpp"
 #include "eval/ply_points.hpp"
 #include "eval/report_json.hpp"
+#include "eval/wall_placement.hpp"
 
 namespace fs = std::filesystem;
 
@@ -95,6 +97,15 @@ RunEvaluation evaluateRun(const EvaluationRequest& request) {
     per_face.group_collinear_faces = false;
     evaluation.walls_per_face =
         evaluateWalls(evaluation.ground_truth_walls, evaluation.detected_walls, map_points, has_map, per_face);
+    const bool stamped = std::any_of(evaluation.detected_walls.begin(), evaluation.detected_walls.end(),
+                                     [](const Wall& w) { return w.reference_stamp_s.has_value(); });
+    if (stamped) {
+      const PlacedWalls placed = placeAtReferenceKeyframes(evaluation.detected_walls, evaluation.reference,
+                                                           evaluation.estimate, request.rules.match_tolerance_s);
+      evaluation.walls_at_keyframes = evaluateWalls(evaluation.ground_truth_walls, placed.walls, map_points, has_map);
+      evaluation.walls_placed = placed.placed;
+      evaluation.walls_not_placed = placed.not_placed;
+    }
   }
   return evaluation;
 }
@@ -106,6 +117,12 @@ nlohmann::json reportJson(const RunEvaluation& evaluation) {
     for (const auto& [key, value] : walls.items()) report[key] = value;
   }
   if (evaluation.walls_per_face) report["wall_detection_per_face"] = wallReportJson(*evaluation.walls_per_face)["wall_detection"];
+  if (evaluation.walls_at_keyframes) {
+    nlohmann::json at_keyframes = wallReportJson(*evaluation.walls_at_keyframes)["wall_detection"];
+    at_keyframes["placed"] = evaluation.walls_placed;
+    at_keyframes["not_placed"] = evaluation.walls_not_placed;
+    report["wall_detection_at_keyframes"] = at_keyframes;
+  }
   report["inputs"] = {{"reference", evaluation.inputs.reference},
                       {"estimate", evaluation.inputs.estimate},
                       {"estimate_frame", estimateFrameName(evaluation.inputs.estimate_frame)},
@@ -137,6 +154,11 @@ std::string summaryLine(const RunEvaluation& evaluation) {
     std::snprintf(text, sizeof(text), " | walls P/R/F1 detection %.2f/%.2f/%.2f, matching %.2f/%.2f/%.2f",
                   w.detection.precision(), w.detection.recall(), w.detection.f1(), w.matching.precision(),
                   w.matching.recall(), w.matching.f1());
+    line += text;
+  }
+  if (evaluation.walls_at_keyframes) {
+    const Counts& c = evaluation.walls_at_keyframes->detection;
+    std::snprintf(text, sizeof(text), " | at their keyframes %.2f/%.2f/%.2f", c.precision(), c.recall(), c.f1());
     line += text;
   }
   return line;

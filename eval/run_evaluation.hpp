@@ -46,6 +46,10 @@ struct RunEvaluation {
   std::optional<WallEvaluation> walls;  // when walls_gt.json exists
   // The same with every ground-truth face a wall of its own (the protocol before faces were grouped).
   std::optional<WallEvaluation> walls_per_face;
+  // The same with each detection placed by the ground-truth pose of its reference keyframe (wall_placement.hpp),
+  // when walls.json gives reference stamps.
+  std::optional<WallEvaluation> walls_at_keyframes;
+  std::size_t walls_placed = 0, walls_not_placed = 0;
 };
 
 // Throws mvp::Error naming the file for every missing or malformed input.

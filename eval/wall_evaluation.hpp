@@ -7,7 +7,7 @@
 //    one wall. `group_collinear_faces: false` scores every face on its own;
 //  - reference set: ground-truth walls that are visible, not columns, and supported by the run's map
 //    (at least 20 map points within 0.1 m, horizontally, of the wall's faces);
-//  - detections: the run's confirmed walls (tentative ones are not detections);
+//  - detections: the run's confirmed walls (tentative and rejected ones are not detections);
 //  - a detection lies on a ground-truth wall when their lines are within 10 degrees, its mean distance to
 //    the line of a face of the wall is within 0.3 m, and at least 50 % of it projects onto such faces;
 //  - detection TP: it lies on a reference wall; the best-fitting detection of each wall counts, the

@@ -72,8 +72,8 @@ class WallParser {
     wall.face = face(object, key);
     if (kind == WallFileKind::kDetected) {
       wall.state = text(object, "state", key, true);
-      if (wall.state != "tentative" && wall.state != "confirmed") {
-        fail(key + ".state", "'" + wall.state + "' is not tentative or confirmed");
+      if (wall.state != "tentative" && wall.state != "confirmed" && wall.state != "rejected") {
+        fail(key + ".state", "'" + wall.state + "' is not tentative, confirmed or rejected");
       }
     } else {
       if (!object.contains("visible") || !object.at("visible").is_boolean()) {
@@ -81,6 +81,11 @@ class WallParser {
       }
       wall.visible = object.at("visible").get<bool>();
       wall.state = text(object, "state", key, false);
+    }
+    if (object.contains("reference_stamp_s")) {
+      const json& stamp = object.at("reference_stamp_s");
+      if (!stamp.is_number() || !std::isfinite(stamp.get<double>())) fail(key + ".reference_stamp_s", "not a finite number");
+      wall.reference_stamp_s = stamp.get<double>();
     }
     if (object.contains("plan_face") && !object.at("plan_face").is_null()) {
       wall.plan_face = face(object.at("plan_face"), key + ".plan_face");

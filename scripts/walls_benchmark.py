@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The wall detection benchmark: precision and recall of the shipped wall module on every scenario of a
 suite, pooled over them, with the module's share of the run time; then the ablation, every variant of
-configs/ablations/walls_filters.yaml scored on the same maps. Writes a JSON and a markdown table.
+configs/ablations/walls_filters.yaml scored on the same maps. Each is scored in the plan frame and with
+every wall placed at its reference keyframe's ground-truth pose (`wall_detection_at_keyframes`, the
+detection apart from drift). Writes a JSON and a markdown table.
 
   python3 scripts/walls_benchmark.py [--suite benchmarks/suites/walls_replays.yaml] [--build build]
       [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/walls_replays] [--scenarios a,b] [--reuse-runs]
@@ -21,11 +23,16 @@ from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
 
 
 def wall_scores(report):
+    """Plan-frame scores, per-face scores, and the scores with each wall placed at its reference keyframe's
+    ground-truth pose (the detection apart from the trajectory's drift; docs/evaluation.md)."""
     d = report["wall_detection"]
     f = report["wall_detection_per_face"]
+    k = report["wall_detection_at_keyframes"]
     return {"tp": d["tp"], "fp": d["fp"], "fn": d["fn"], "duplicates": d["duplicates"], "precision": d["precision"],
             "recall": d["recall"], "reference_walls": d["reference_walls"],
-            "per_face": {"tp": f["tp"], "fp": f["fp"], "fn": f["fn"]}}
+            "per_face": {"tp": f["tp"], "fp": f["fp"], "fn": f["fn"]},
+            "at_keyframes": {"tp": k["tp"], "fp": k["fp"], "fn": k["fn"], "precision": k["precision"],
+                             "recall": k["recall"], "not_placed": k["not_placed"]}}
 
 
 def pooled(scores):
@@ -97,29 +104,40 @@ def main():
 
     result = {"suite": str(suite_path.relative_to(ROOT)), "shipped": shipped, "shipped_pooled": pooled(shipped),
               "shipped_pooled_per_face": pooled([r["per_face"] for r in shipped]),
-              "ablation": {name: {"runs": rows, "pooled": pooled(rows)} for name, rows in ablated.items()}}
+              "shipped_pooled_at_keyframes": pooled([r["at_keyframes"] for r in shipped]),
+              "ablation": {name: {"runs": rows, "pooled": pooled(rows),
+                                  "pooled_at_keyframes": pooled([r["at_keyframes"] for r in rows])}
+                           for name, rows in ablated.items()}}
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
 
     lines = [f"Shipped `{config.relative_to(ROOT)}`, {'deterministic' if args.deterministic else 'threaded'}:", "",
-             "| scenario | TP | FP | FN | dup. | precision | recall | wall module time / run time | wall module CPU / run CPU | APE 3D mean (m) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "Plan frame (walls where the estimate put them) and at keyframes (each placed by its reference keyframe's "
+             "ground-truth pose: the detection apart from drift).", "",
+             "| scenario | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes | dup. | wall module time / run time | wall module CPU / run CPU | APE 3D mean (m) |",
+             "|---|---|---|---|---|---:|---:|---:|---:|"]
     for r in shipped:
-        lines.append(f"| {r['scenario']} | {r['tp']} | {r['fp']} | {r['fn']} | {r['duplicates']} | {r['precision']:.3f} | "
-                     f"{r['recall']:.3f} | {r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
+        k = r["at_keyframes"]
+        lines.append(f"| {r['scenario']} | {r['tp']} / {r['fp']} / {r['fn']} | {r['precision']:.3f} / {r['recall']:.3f} | "
+                     f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} | {r['duplicates']} | "
+                     f"{r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
                      f"{r['wall_module_cpu_s']:.1f} / {r['run_cpu_s']:.1f} s ({100 * r['wall_module_cpu_share']:.1f} %) | "
                      f"{r['ape_3d_mean_m']:.3f} |")
     p = result["shipped_pooled"]
     f = result["shipped_pooled_per_face"]
-    lines += [f"| **pooled** | {p['tp']} | {p['fp']} | {p['fn']} | | **{p['precision']:.3f}** | **{p['recall']:.3f}** | | | |", "",
+    k = result["shipped_pooled_at_keyframes"]
+    lines += [f"| **pooled** | {p['tp']} / {p['fp']} / {p['fn']} | **{p['precision']:.3f} / {p['recall']:.3f}** | "
+              f"{k['tp']} / {k['fp']} / {k['fn']} | **{k['precision']:.3f} / {k['recall']:.3f}** | | | | |", "",
               f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
               f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",
               f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios:", "",
-              "| variant | TP | FP | FN | precision | recall |", "|---|---:|---:|---:|---:|---:|"]
+              "| variant | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes |",
+              "|---|---|---|---|---|"]
     for name, entry in result["ablation"].items():
-        p = entry["pooled"]
-        lines.append(f"| {name} | {p['tp']} | {p['fp']} | {p['fn']} | {p['precision']:.3f} | {p['recall']:.3f} |")
+        p, k = entry["pooled"], entry["pooled_at_keyframes"]
+        lines.append(f"| {name} | {p['tp']} / {p['fp']} / {p['fn']} | {p['precision']:.3f} / {p['recall']:.3f} | "
+                     f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} |")
     out.with_suffix(".md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0

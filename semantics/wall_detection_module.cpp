@@ -87,7 +87,7 @@ class WallDetectionModule : public Module {
       walls = finalWalls();
     }
     for (const TrackedWall& wall : walls) confirmed_ += wall.state == WallState::Confirmed;
-    writeWallsJson(output_path_, walls, matches_);
+    writeWallsJson(output_path_, walls, matches_, keyframe_stamps_s_);
     walls_written_ = walls.size();
   }
 
@@ -100,6 +100,7 @@ class WallDetectionModule : public Module {
             {"keyframes_fitted", keyframes_fitted_},
             {"fits", fits_},
             {"fits_seen_through", detector_ ? detector_->fitsSeenThrough() : 0},
+            {"walls_rejected_seen_through", detector_ ? detector_->wallsRejected() : 0},
             {"local_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(local_points_) / keyframes_fitted_ : 0.0},
             {"wall_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(wall_points_) / keyframes_fitted_ : 0.0},
             {"walls_written", walls_written_},
@@ -208,6 +209,7 @@ class WallDetectionModule : public Module {
     local_points_ += points.size();
     for (const MapPointPosition& p : points) wall_points_ += detector_->isWallPoint(p.point);
     fit_poses_[*view.keyframe] = view.T_world_keyframe;
+    keyframe_stamps_s_[*view.keyframe] = view.t - rig_->cameras.front().time_shift_s;  // the trajectory's clock
     ++keyframes_fitted_;
     time_fitting_s_ += secondsSince(started);
   }
@@ -243,6 +245,7 @@ class WallDetectionModule : public Module {
   std::optional<double> last_labelled_;
   std::map<std::pair<std::int64_t, int>, cv::Mat> images_;  // (stamp, camera), oldest first
   std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
+  std::map<std::uint64_t, double> keyframe_stamps_s_;  // keyframe -> its cam0 stamp
   std::shared_ptr<const KeyFramePosesMessage> final_poses_;
   std::map<int, WallMatchMessage> matches_;  // wall id -> the plan face the plan integration matched
 

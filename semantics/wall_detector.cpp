@@ -39,6 +39,18 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
   std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit, viewing_directions);
   seen_through_ += std::erase_if(walls, [&](const FittedWall& w) { return isSeenThrough(w, sight_lines, params_.occlusion); });
   tracker_.update(keyframe, T_world_body, walls);
+  if (params_.occlusion.enabled && params_.occlusion.across_keyframes) {
+    rejected_ = tracker_.judge([&](TrackedWall& wall) {
+      if (tracker_.keyframesSinceRefit(wall) <= static_cast<std::uint64_t>(params_.occlusion.tally_window_keyframes)) {
+        const SightLineTally tally =
+            tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion);
+        wall.sight_lines_through.insert(wall.sight_lines_through.end(), tally.through.begin(), tally.through.end());
+        wall.sight_lines_ending.insert(wall.sight_lines_ending.end(), tally.ending.begin(), tally.ending.end());
+      }
+      return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, {wall.sight_lines_through, wall.sight_lines_ending},
+                                        params_.occlusion);
+    });
+  }
   return walls;
 }
 

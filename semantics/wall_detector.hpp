@@ -49,11 +49,13 @@ class WallDetector {
   void observe(const std::vector<LabelledObservation>& observations);
   // Fits the wall points among `local_points` (current positions, e.g. after local BA) at keyframe
   // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`; fits the
-  // keyframe's own `sight_lines` see through are dropped (occlusion). Returns the fits kept.
+  // keyframe's own `sight_lines` see through are dropped (occlusion), and tracked walls that the sight
+  // lines of their keyframes have, together, seen through are rejected. Returns the fits kept.
   std::vector<FittedWall> keyframe(std::uint64_t keyframe, const SE3& T_world_body, const Eigen::Vector3d& camera_w,
                                    const std::vector<MapPointPosition>& local_points,
                                    const std::vector<SightLine>& sight_lines = {});
   std::size_t fitsSeenThrough() const { return seen_through_; }
+  std::size_t wallsRejected() const { return rejected_; }  // tracked walls rejected as open space, now
 
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
@@ -65,6 +67,7 @@ class WallDetector {
   WallTracker tracker_;
   std::unordered_map<std::uint64_t, PointLabelState> labels_;
   std::size_t seen_through_ = 0;
+  std::size_t rejected_ = 0;
 };
 
 }  // namespace mvp

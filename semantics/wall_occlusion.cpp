@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mvp {
 
@@ -12,27 +13,76 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   p.end_margin_m = node.getInRange<double>("end_margin_m", p.end_margin_m, 0.0, 100.0);
   p.max_see_through_ratio = node.getInRange<double>("max_see_through_ratio", p.max_see_through_ratio, 0.0, 1000.0);
   p.min_see_through = node.getInRange<int>("min_see_through", p.min_see_through, 0, 1000000);
+  p.across_keyframes = node.get<bool>("across_keyframes", p.across_keyframes);
+  p.tally_window_keyframes = node.getInRange<int>("tally_window_keyframes", p.tally_window_keyframes, 0, 1000000);
+  p.ending_band_m = node.getInRange<double>("ending_band_m", p.ending_band_m, 0.0, 100.0);
+  p.min_through_tracked = node.getInRange<int>("min_through_tracked", p.min_through_tracked, 0, 1000000);
+  p.bin_m = node.getInRange<double>("bin_m", p.bin_m, 0.01, 100.0);
+  p.min_open_m = node.getInRange<double>("min_open_m", p.min_open_m, 0.0, 1000.0);
+  p.max_open_fraction = node.getInRange<double>("max_open_fraction", p.max_open_fraction, 0.0, 1.0);
+  p.max_through_fraction = node.getInRange<double>("max_through_fraction", p.max_through_fraction, 0.0, 1.0);
   return p;
 }
 
-std::size_t seeThroughCount(const FittedWall& wall, const std::vector<SightLine>& sight_lines,
-                            const WallOcclusionParams& params) {
-  const Eigen::Vector3d n = wall.plane.normal();
+SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                               double z_min, double z_max, const std::vector<SightLine>& sight_lines,
+                               const WallOcclusionParams& params) {
+  const Eigen::Vector3d n = plane.normal();
   const Eigen::Vector2d along(-n.y(), n.x());
-  const double a0 = std::min(along.dot(wall.p0), along.dot(wall.p1)) + params.end_margin_m;
-  const double a1 = std::max(along.dot(wall.p0), along.dot(wall.p1)) - params.end_margin_m;
-  std::size_t count = 0;
+  const double e0 = std::min(along.dot(p0), along.dot(p1)), e1 = std::max(along.dot(p0), along.dot(p1));
+  const double a0 = e0 + params.end_margin_m, a1 = e1 - params.end_margin_m;
+  SightLineTally tally;
   for (const SightLine& s : sight_lines) {
-    const double from = wall.plane.signedDistance(s.camera_w);
-    const double to = wall.plane.signedDistance(s.point_w);
+    const double from = plane.signedDistance(s.camera_w);
+    const double to = plane.signedDistance(s.point_w);
+    if (std::abs(to) <= params.ending_band_m) {
+      const double a = along.dot(s.point_w.head<2>());
+      // Floor and ceiling points along the wall's foot and head are no evidence of it.
+      if (a >= e0 && a <= e1 && s.point_w.z() >= z_min && s.point_w.z() <= z_max) tally.ending.push_back(s.point_w.head<2>());
+      continue;
+    }
     // The camera on one side, the point well past the plane on the other.
     if (from * to >= 0.0 || std::abs(to) < params.behind_margin_m) continue;
     const Eigen::Vector3d crossing = s.camera_w + (from / (from - to)) * (s.point_w - s.camera_w);
     const double a = along.dot(crossing.head<2>());
-    if (a < a0 || a > a1 || crossing.z() < wall.z_min || crossing.z() > wall.z_max) continue;
-    ++count;
+    if (a < a0 || a > a1 || crossing.z() < z_min || crossing.z() > z_max) continue;
+    tally.through.push_back(crossing.head<2>());
   }
-  return count;
+  return tally;
+}
+
+bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                const SightLineTally& tally, const WallOcclusionParams& params) {
+  if (!params.enabled || !params.across_keyframes) return false;
+  if (tally.through.size() < static_cast<std::size_t>(params.min_through_tracked)) return false;
+  const double lines = static_cast<double>(tally.through.size() + tally.ending.size());
+  if (static_cast<double>(tally.through.size()) > params.max_through_fraction * lines) return true;
+  const Eigen::Vector3d n = plane.normal();
+  const Eigen::Vector2d along(-n.y(), n.x());
+  const double e0 = std::min(along.dot(p0), along.dot(p1)), e1 = std::max(along.dot(p0), along.dot(p1));
+  const std::size_t bins = static_cast<std::size_t>(std::ceil((e1 - e0) / params.bin_m)) + 1;
+  std::vector<int> through(bins, 0), ending(bins, 0);
+  const auto bin = [&](const Eigen::Vector2d& p) -> std::optional<std::size_t> {
+    const double a = along.dot(p);
+    if (a < e0 || a > e1) return std::nullopt;  // the extent changed since (a re-fit, a merge)
+    return static_cast<std::size_t>((a - e0) / params.bin_m);
+  };
+  for (const Eigen::Vector2d& p : tally.through) if (const auto b = bin(p)) ++through[*b];
+  for (const Eigen::Vector2d& p : tally.ending) if (const auto b = bin(p)) ++ending[*b];
+  // A stretch is open when more lines passed through it than ended on it (a stray point on a door frame
+  // or a mis-triangulated one does not close it), solid otherwise if any line ended on it.
+  std::size_t open = 0, solid = 0;
+  for (std::size_t b = 0; b < bins; ++b) {
+    if (through[b] > ending[b]) ++open;
+    else if (ending[b] > 0) ++solid;
+  }
+  return static_cast<double>(open) * params.bin_m >= params.min_open_m &&
+         static_cast<double>(open) > params.max_open_fraction * static_cast<double>(open + solid);
+}
+
+std::size_t seeThroughCount(const FittedWall& wall, const std::vector<SightLine>& sight_lines,
+                            const WallOcclusionParams& params) {
+  return tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params).through.size();
 }
 
 bool isSeenThrough(const FittedWall& wall, const std::vector<SightLine>& sight_lines, const WallOcclusionParams& params) {

@@ -1,7 +1,12 @@
 #pragma once
 // A wall is opaque: no point a keyframe's camera sees can lie behind it. A plane fitted across open space
 // (a diagonal through the dense features of a room's corner, a plane bridging a doorway to the walls
-// beyond) is seen through by the keyframe's own sight lines, and rejected.
+// beyond) is seen through by the keyframe's own sight lines, and rejected. One keyframe sees little
+// through a door or past a corner; so the sight lines of the keyframes around each tracked wall's re-fits
+// are tallied against it too, where they pass through it and where they end on it. A real wall may have a
+// door in its extent; open space is open along much of it: a wall is rejected when the stretches that
+// lines mostly pass through make up most of the stretches with any evidence (or, optionally, when a given
+// fraction of all its lines pass through).
 #include <Eigen/Core>
 #include <vector>
 
@@ -16,6 +21,18 @@ struct WallOcclusionParams {
   double end_margin_m = 0.1;          // sight lines grazing the wall's ends do not count
   double max_see_through_ratio = 0.25;  // of the wall's inliers
   int min_see_through = 5;            // fewer crossing sight lines never reject (triangulation outliers)
+  // Across keyframes (tracked walls).
+  bool across_keyframes = true;
+  // Only keyframes within this many of the wall's last re-fit tally against it: drift between passes moves
+  // an old wall off the points that later passes map on it, and their sight lines would seem to cross it.
+  int tally_window_keyframes = 10;
+  double ending_band_m = 0.1;             // a sight line ends on the wall when its point is this close to the plane
+  int min_through_tracked = 10;           // fewer lines through never reject a wall
+  double bin_m = 0.25;                    // the wall's extent in stretches of this length
+  double min_open_m = 1.0;                // open stretches (lines through, none ending) shorter than this never reject (a door)
+  double max_open_fraction = 0.5;         // of the stretches with evidence (open or with lines ending)
+  // Or more lines through it than this fraction of all that met it (1 = never).
+  double max_through_fraction = 1.0;
 
   static WallOcclusionParams fromConfig(const ConfigNode& node);
 };
@@ -25,6 +42,18 @@ struct SightLine {
   Eigen::Vector3d camera_w;
   Eigen::Vector3d point_w;
 };
+
+// Where sight lines met a wall (horizontal world coordinates on its plane).
+struct SightLineTally {
+  std::vector<Eigen::Vector2d> through;  // crossings of lines through the segment (within extent and height) to a point behind it
+  std::vector<Eigen::Vector2d> ending;   // points on the segment: within ending_band_m of the plane, inside its extent and height
+};
+SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                               double z_min, double z_max, const std::vector<SightLine>& sight_lines,
+                               const WallOcclusionParams& params);
+// True when a tracked wall's tally over keyframes says it is open space along most of the segment p0-p1.
+bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                const SightLineTally& tally, const WallOcclusionParams& params);
 
 // Sight lines that pass through the wall's segment (within its extent and height) to a point behind it.
 std::size_t seeThroughCount(const FittedWall& wall, const std::vector<SightLine>& sight_lines,

@@ -18,7 +18,14 @@ std::pair<double, double> interval(const Eigen::Vector2d& p0, const Eigen::Vecto
 
 }  // namespace
 
-const char* toString(WallState state) { return state == WallState::Confirmed ? "confirmed" : "tentative"; }
+const char* toString(WallState state) {
+  switch (state) {
+    case WallState::Confirmed: return "confirmed";
+    case WallState::Rejected: return "rejected";
+    case WallState::Tentative: break;
+  }
+  return "tentative";
+}
 
 WallTrackParams WallTrackParams::fromConfig(const ConfigNode& node) {
   WallTrackParams p;
@@ -56,6 +63,12 @@ void WallTracker::absorb(TrackedWall* into, TrackedWall&& other) const {
   const Eigen::Vector2d foot = into->plane.distance * n;
   into->p0 = foot + std::min(a0, b0) * along;
   into->p1 = foot + std::max(a1, b1) * along;
+  into->z_min = std::min(into->z_min, other.z_min);
+  into->z_max = std::max(into->z_max, other.z_max);
+  into->sight_lines_through.insert(into->sight_lines_through.end(), other.sight_lines_through.begin(),
+                                   other.sight_lines_through.end());
+  into->sight_lines_ending.insert(into->sight_lines_ending.end(), other.sight_lines_ending.begin(),
+                                  other.sight_lines_ending.end());
   for (WallMeasurement& m : other.measurements) {
     const auto same = std::find_if(into->measurements.begin(), into->measurements.end(),
                                    [&](const WallMeasurement& k) { return k.keyframe == m.keyframe; });
@@ -66,8 +79,8 @@ void WallTracker::absorb(TrackedWall* into, TrackedWall&& other) const {
             [](const WallMeasurement& a, const WallMeasurement& b) { return a.keyframe < b.keyframe; });
   into->last_keyframe = std::max(into->last_keyframe, other.last_keyframe);
   into->last_update = std::max(into->last_update, other.last_update);
-  if (other.state == WallState::Confirmed ||
-      static_cast<int>(into->measurements.size()) >= params_.confirm_fits) {
+  if (into->state != WallState::Rejected &&
+      (other.state == WallState::Confirmed || static_cast<int>(into->measurements.size()) >= params_.confirm_fits)) {
     into->state = WallState::Confirmed;
   }
 }
@@ -93,6 +106,8 @@ void WallTracker::update(std::uint64_t keyframe, const SE3& T_world_body, const 
     seen.plane = fit.plane;
     seen.p0 = fit.p0;
     seen.p1 = fit.p1;
+    seen.z_min = fit.z_min;
+    seen.z_max = fit.z_max;
     seen.best_inliers = static_cast<int>(fit.inliers.size());
     seen.last_keyframe = keyframe;
     seen.last_update = keyframes_seen_;
@@ -127,6 +142,20 @@ std::vector<const TrackedWall*> WallTracker::confirmed() const {
   return out;
 }
 
+std::size_t WallTracker::judge(const std::function<bool(TrackedWall&)>& seen_through) {
+  std::size_t rejected = 0;
+  for (TrackedWall& wall : walls_) {
+    if (seen_through(wall)) {
+      wall.state = WallState::Rejected;
+      ++rejected;
+    } else if (wall.state == WallState::Rejected) {
+      wall.state = static_cast<int>(wall.measurements.size()) >= params_.confirm_fits ? WallState::Confirmed
+                                                                                       : WallState::Tentative;
+    }
+  }
+  return rejected;
+}
+
 void WallTracker::carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) {
   for (TrackedWall& wall : walls_) {
     const auto it = delta_by_keyframe.find(bestMeasurement(wall).keyframe);
@@ -144,6 +173,9 @@ TrackedWall movedBy(const TrackedWall& wall, const SE3& delta) {
   const Eigen::Vector2d foot = moved.plane.distance * n;
   moved.p0 = foot + along.dot(p0.head<2>()) * along;
   moved.p1 = foot + along.dot(p1.head<2>()) * along;
+  for (auto* points : {&moved.sight_lines_through, &moved.sight_lines_ending}) {
+    for (Eigen::Vector2d& p : *points) p = move(p).head<2>();
+  }
   return moved;
 }
 

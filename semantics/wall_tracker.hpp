@@ -1,12 +1,14 @@
 #pragma once
 // Walls across keyframes (paper Sec. III-C): a wall fitted at a keyframe either re-fits a known wall
 // (same facing, same plane within tolerances, overlapping or nearly touching extent) or starts a new,
-// tentative one. A wall is confirmed once it has been re-fitted consistently at enough keyframes;
+// tentative one. A wall is confirmed once it has been re-fitted consistently at enough keyframes (and
+// not rejected as open space);
 // confirmed walls are the detected walls W_s handed to the association. Each observing keyframe keeps
 // the wall as it measured it in its own frame, for the plane-projection factor. Tentative walls that stop
 // being re-fitted are dropped; walls that grow into each other are merged.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -26,7 +28,9 @@ struct WallTrackParams {
   static WallTrackParams fromConfig(const ConfigNode& node);
 };
 
-enum class WallState { Tentative, Confirmed };
+// Rejected: the sight lines of its keyframes pass through it (wall_occlusion.hpp); it keeps absorbing its
+// re-fits, so it does not come back as a new wall, and returns to its state when the evidence turns.
+enum class WallState { Tentative, Confirmed, Rejected };
 
 // The wall as one keyframe fitted it: n_b . p_b = d_b in the keyframe (body) frame.
 struct WallMeasurement {
@@ -41,7 +45,11 @@ struct TrackedWall {
   WallState state = WallState::Tentative;
   VerticalPlane plane;     // world; from the best-supported fit
   Eigen::Vector2d p0, p1;  // extent in the world, on the plane
+  double z_min = 0.0, z_max = 0.0;  // heights its fits' inliers spanned
   int best_inliers = 0;
+  // Where the sight lines of the keyframes around its re-fits passed through it and ended on it (world,
+  // horizontal; the occlusion check across keyframes).
+  std::vector<Eigen::Vector2d> sight_lines_through, sight_lines_ending;
   std::vector<WallMeasurement> measurements;  // one per observing keyframe, in keyframe order
   std::uint64_t last_keyframe = 0;
   std::uint64_t last_update = 0;  // index of the update() call that last re-fitted it
@@ -60,6 +68,11 @@ class WallTracker {
   // best-supported keyframe, as at the end of the run. Its keyframe-frame measurements stay.
   void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe);
   std::vector<const TrackedWall*> confirmed() const;
+  // Keyframes (update() calls) since `wall` was last re-fitted: 0 when the latest one re-fitted it.
+  std::uint64_t keyframesSinceRefit(const TrackedWall& wall) const { return keyframes_seen_ - wall.last_update; }
+  // Lets `seen_through` look at (and update) every wall: those it says are open space become Rejected, the
+  // others leave Rejected (confirmed again when re-fitted often enough). Returns how many are rejected.
+  std::size_t judge(const std::function<bool(TrackedWall&)>& seen_through);
 
  private:
   bool sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,

@@ -4,7 +4,8 @@
 
 namespace mvp {
 
-nlohmann::json wallsJson(const std::vector<TrackedWall>& walls, const std::map<int, WallMatchMessage>& matches) {
+nlohmann::json wallsJson(const std::vector<TrackedWall>& walls, const std::map<int, WallMatchMessage>& matches,
+                         const std::map<std::uint64_t, double>& keyframe_stamps_s) {
   nlohmann::json out = nlohmann::json::array();
   for (const TrackedWall& wall : walls) {
     nlohmann::json observers = nlohmann::json::array();
@@ -18,21 +19,30 @@ nlohmann::json wallsJson(const std::vector<TrackedWall>& walls, const std::map<i
                    {"normal", {m.normal.x(), m.normal.y()}},
                    {"class", m.wall_class}};
     }
-    out.push_back({{"id", wall.id},
+    nlohmann::json entry = {{"id", wall.id},
                    {"p0", {wall.p0.x(), wall.p0.y()}},
                    {"p1", {wall.p1.x(), wall.p1.y()}},
                    {"normal", {n.x(), n.y()}},
                    {"state", toString(wall.state)},
                    {"observers", observers},
                    {"best_inliers", wall.best_inliers},
-                   {"plan_face", plan_face}});
+                   {"plan_face", plan_face}};
+    if (!wall.measurements.empty()) {
+      const std::uint64_t reference = bestMeasurement(wall).keyframe;
+      entry["reference_keyframe"] = reference;
+      if (const auto stamp = keyframe_stamps_s.find(reference); stamp != keyframe_stamps_s.end()) {
+        entry["reference_stamp_s"] = stamp->second;
+      }
+    }
+    out.push_back(std::move(entry));
   }
   return {{"walls", out}};
 }
 
 void writeWallsJson(const std::string& path, const std::vector<TrackedWall>& walls,
-                    const std::map<int, WallMatchMessage>& matches) {
-  writeJsonFile(path, wallsJson(walls, matches));
+                    const std::map<int, WallMatchMessage>& matches,
+                    const std::map<std::uint64_t, double>& keyframe_stamps_s) {
+  writeJsonFile(path, wallsJson(walls, matches, keyframe_stamps_s));
 }
 
 }  // namespace mvp

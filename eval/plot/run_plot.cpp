@@ -37,7 +37,7 @@ struct WallStyle {
 
 // How a detected wall is drawn: by its evaluation when there is ground truth, else by its own state.
 WallStyle styleOf(const Wall& wall, const DetectionOutcome* outcome) {
-  if (wall.state != "confirmed") return {"tentative wall", draw::colour::kWallTentative, LegendEntry::Style::kDashed};
+  if (wall.state != "confirmed") return {"tentative / rejected wall", draw::colour::kWallTentative, LegendEntry::Style::kDashed};
   if (!outcome) {
     return wall.plan_face ? WallStyle{"wall matched to plan", draw::colour::kWallCorrect, LegendEntry::Style::kThickLine}
                           : WallStyle{"wall, no plan match", draw::colour::kWallUnmatched, LegendEntry::Style::kThickLine};
@@ -49,7 +49,7 @@ WallStyle styleOf(const Wall& wall, const DetectionOutcome* outcome) {
     case DetectionStatus::kIgnored:
       return {"duplicate / outside reference", draw::colour::kWallOther, LegendEntry::Style::kThickLine};
     case DetectionStatus::kTentative:
-      return {"tentative wall", draw::colour::kWallTentative, LegendEntry::Style::kDashed};
+      return {"tentative / rejected wall", draw::colour::kWallTentative, LegendEntry::Style::kDashed};
     case DetectionStatus::kTruePositive:
       break;
   }

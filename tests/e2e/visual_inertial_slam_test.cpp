@@ -200,6 +200,11 @@ TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
   const eval::WallEvaluation& w = *e.walls;
   EXPECT_GE(w.detection.tp, 2u) << report.dump(1);
   EXPECT_GE(w.detection.precision(), 0.9) << report.dump(1);
+  // Every wall names its keyframe, so the detection is also judged apart from the trajectory's drift.
+  ASSERT_TRUE(e.walls_at_keyframes.has_value());
+  EXPECT_EQ(e.walls_not_placed, 0u);
+  EXPECT_GE(e.walls_at_keyframes->detection.tp, 2u);
+  EXPECT_GE(e.walls_at_keyframes->detection.precision(), 0.9);
 }
 
 // The full pipeline (configs/full.yaml) on the short sequence: a wall is matched to its right plan face and

@@ -85,6 +85,7 @@ TEST(RunEvaluation, WallsAreScoredWhenTheDatasetHasWallsGt) {
   ASSERT_TRUE(report.contains("wall_detection"));
   EXPECT_EQ(report["wall_detection"]["tp"], 1);
   EXPECT_EQ(report["wall_detection"]["fn"], 1);
+  EXPECT_FALSE(report.contains("wall_detection_at_keyframes"));  // walls.json gives no reference stamps
   EXPECT_EQ(report["wall_detection"]["map_support_checked"], false);  // the run has no map.ply
   EXPECT_DOUBLE_EQ(report["wall_detection"]["recall"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(report["wall_matching"]["precision"].get<double>(), 1.0);
@@ -118,6 +119,26 @@ TEST(RunEvaluation, AnotherWallsFileReplacesTheRunsOwn) {
   EXPECT_EQ(report["inputs"]["walls"], variant);
   request.walls_path = folders.run + "/no_such_walls.json";
   EXPECT_THROW(evaluateRun(request), Error);
+}
+
+TEST(RunEvaluation, StampedWallsAreAlsoScoredAtTheirKeyframes) {
+  const WallFolders w;
+  const Folders& folders = w.folders;
+  // Wall a as the run saw it: 1 m off, like the whole estimate. With its keyframe's stamp it is placed back.
+  Wall drifted = test::detectedWall(test::face({0.5, 1.1}, {5, 1.1}, {0, 1}), w.a);
+  drifted.reference_stamp_s = folders.ground_truth[folders.ground_truth.size() / 2].t;
+  test::writeWalls(folders.run + "/walls.json", {drifted}, false);
+  EvaluationRequest request;
+  request.dataset_dir = folders.dataset;
+  request.run_dir = folders.run;
+  const RunEvaluation e = evaluateRun(request);
+  const nlohmann::json report = reportJson(e);
+  EXPECT_EQ(report["wall_detection"]["fp"], 1);
+  ASSERT_TRUE(report.contains("wall_detection_at_keyframes"));
+  EXPECT_EQ(report["wall_detection_at_keyframes"]["tp"], 1);
+  EXPECT_EQ(report["wall_detection_at_keyframes"]["fp"], 0);
+  EXPECT_EQ(report["wall_detection_at_keyframes"]["placed"], 1);
+  EXPECT_NE(summaryLine(e).find("at their keyframes 1.00/0.50"), std::string::npos) << summaryLine(e);
 }
 
 TEST(RunEvaluation, ImuEstimateIsConvertedThroughTheDatasetRig) {

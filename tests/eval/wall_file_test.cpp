@@ -32,6 +32,17 @@ TEST(WallFile, RoundTripsTheContractSchema) {
   EXPECT_EQ(walls[0].plan_face->face_class, "exterior");
   EXPECT_EQ(walls[1].state, "tentative");
   EXPECT_FALSE(walls[1].plan_face.has_value());
+  EXPECT_FALSE(walls[0].reference_stamp_s.has_value());
+}
+
+TEST(WallFile, ReadsTheReferenceStamp) {
+  const std::string path = mvp::test::scratchDir() + "/walls.json";
+  Wall wall = test::detectedWall(test::face({0, 0}, {4, 0}, {0, 1}), std::nullopt);
+  wall.reference_stamp_s = 1234.5678;
+  test::writeWalls(path, {wall}, false);
+  const std::vector<Wall> walls = readWallFile(path, WallFileKind::kDetected);
+  ASSERT_TRUE(walls[0].reference_stamp_s.has_value());
+  EXPECT_DOUBLE_EQ(*walls[0].reference_stamp_s, 1234.5678);
 }
 
 TEST(WallFile, GroundTruthNeedsVisible) {
@@ -62,6 +73,8 @@ TEST(WallFile, MalformedEntriesNameFileAndKey) {
              "key walls[0].normal");
   expect_key(R"({"walls": [{"p0": [0, 0], "p1": [1, 0], "state": "confirmed", "plan_face": {"p0": [0, 0]}}]})",
              "key walls[0].plan_face.p1");
+  expect_key(R"({"walls": [{"p0": [0, 0], "p1": [1, 0], "state": "confirmed", "reference_stamp_s": "soon"}]})",
+             "key walls[0].reference_stamp_s");
   expect_key(R"({"faces": []})", "key walls");
   expect_key(R"({"walls": [)", "byte 12");  // the end of the text
   EXPECT_THROW(readWallFile("/nonexistent/walls.json", WallFileKind::kDetected), Error);

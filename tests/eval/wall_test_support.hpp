@@ -42,6 +42,7 @@ inline void writeWalls(const std::string& path, const std::vector<Wall>& walls, 
     entry["id"] = static_cast<int>(i);
     entry["observers"] = {1, 2, 3};
     entry["plan_face"] = walls[i].plan_face ? faceJson(*walls[i].plan_face) : nlohmann::json(nullptr);
+    if (walls[i].reference_stamp_s) entry["reference_stamp_s"] = *walls[i].reference_stamp_s;
     if (ground_truth) {
       entry["visible"] = walls[i].visible;
     } else {

@@ -97,6 +97,44 @@ TEST(WallDetector, FindsTheFourWallsOfARoomAndNothingElse) {
   }
 }
 
+// A row of 60 wall-labelled points on y = 2 (x 0..4), seen from (2, 0, 1.3). At each of 8 keyframes that
+// camera's sight lines end on `ending` of them and `through` more pass the row to points 3 m behind it:
+// too few at any one keyframe for the per-fit check (5), so only the tally across keyframes can tell.
+// Returns the confirmed walls and the rejected ones.
+std::pair<std::size_t, std::size_t> wallsAfterSightLines(int through, int ending) {
+  WallDetector detector{WallDetectorParams{}};
+  const Eigen::Vector3d camera(2, 0, 1.3);
+  std::vector<MapPointPosition> row;
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector3d p(0.05 + 3.9 * i / 59.0, 2.0, 0.5 + 2.0 * ((i * 7) % 60) / 60.0);
+    row.push_back({static_cast<std::uint64_t>(i), p, (camera - p).normalized()});
+  }
+  for (int k = 0; k < 5; ++k) {
+    std::vector<LabelledObservation> seen;
+    for (const MapPointPosition& p : row) seen.push_back({p.point, p.position_w, camera, p.viewing_normal_w, SemanticClass::Wall});
+    detector.observe(seen);
+  }
+  for (std::uint64_t kf = 0; kf < 8; ++kf) {
+    std::vector<SightLine> lines;
+    for (int i = 0; i < ending; ++i) lines.push_back({camera, row[static_cast<std::size_t>(i * 2)].position_w});
+    for (int i = 0; i < through; ++i) lines.push_back({camera, Eigen::Vector3d(0.8 + 0.8 * i, 5.0, 1.3)});
+    detector.keyframe(kf, SE3(Eigen::Matrix3d::Identity(), camera), camera, row, lines);
+  }
+  const auto& walls = detector.tracker().walls();
+  return {detector.tracker().confirmed().size(),
+          std::count_if(walls.begin(), walls.end(), [](const TrackedWall& w) { return w.state == WallState::Rejected; })};
+}
+
+TEST(WallDetector, DropsAWallThatTheSightLinesOfItsKeyframesPassThrough) {
+  using Walls = std::pair<std::size_t, std::size_t>;
+  EXPECT_EQ(wallsAfterSightLines(0, 20), Walls(1, 0));
+  // Lines through 0.75 m of it (x 1.5-2.2): a door in a wall.
+  EXPECT_EQ(wallsAfterSightLines(3, 20), Walls(1, 0));
+  // Through 1 m of it, and ending on only 0.5 m: open space. Its re-fits keep joining the rejected wall
+  // instead of starting a new one.
+  EXPECT_EQ(wallsAfterSightLines(4, 4), Walls(0, 1));
+}
+
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
       "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04}\ntrack: {confirm_fits: 4}\nlocal_radius_m: 6\n", "w.yaml");

@@ -46,5 +46,50 @@ TEST(WallOcclusion, PointsBehindTheWallSeeThroughIt) {
   EXPECT_FALSE(isSeenThrough(wallAhead(), lines, params));
 }
 
+TEST(WallOcclusion, TalliesWhereLinesPassThroughAWallAndWhereTheyEndOnIt) {
+  const WallOcclusionParams params;  // ending band 0.1 m
+  const FittedWall wall = wallAhead();
+  // Two on the wall (one 5 cm off it), one beside its extent, one in front, two through it.
+  const auto lines = linesTo({{1, 2, 1}, {3, 2.05, 2}, {6, 2, 1}, {3, 1.5, 2}, {1, 4, 1}, {2.5, 5, 1.5}});
+  const SightLineTally tally = tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, lines, params);
+  ASSERT_EQ(tally.ending.size(), 2u);
+  ASSERT_EQ(tally.through.size(), 2u);
+  EXPECT_NEAR(tally.through[0].x(), 1.5, 1e-9);  // (2, 0) to (1, 4) crosses y = 2 at x = 1.5
+  EXPECT_NEAR(tally.through[0].y(), 2.0, 1e-9);
+}
+
+// A tally on the wall y = 2 (x 0..4): lines through it at x in [through_from, through_to), ending on it
+// elsewhere, every 5 cm.
+SightLineTally tallyAlong(double through_from, double through_to) {
+  SightLineTally tally;
+  for (double x = 0.025; x < 4.0; x += 0.05) {
+    if (x >= through_from && x < through_to) tally.through.push_back({x, 2.0});
+    else tally.ending.push_back({x, 2.0});
+  }
+  return tally;
+}
+
+TEST(WallOcclusion, AWallIsRejectedWhenLinesPassThroughMostOfItNotThroughADoor) {
+  WallOcclusionParams params;  // 0.25 m stretches; open >= 1 m and > 50 % of the stretches with evidence
+  const FittedWall wall = wallAhead();
+  const auto rejected = [&](const SightLineTally& tally) {
+    return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, tally, params);
+  };
+  EXPECT_FALSE(rejected(tallyAlong(1.5, 2.4)));  // a 0.9 m door
+  EXPECT_FALSE(rejected(tallyAlong(0.0, 1.75)));  // open along 44 %
+  EXPECT_TRUE(rejected(tallyAlong(0.0, 2.75)));   // along 69 %: open space with a post
+  SightLineTally few = tallyAlong(0.0, 4.0);
+  few.through.resize(9);  // fewer than 10 lines through never reject
+  EXPECT_FALSE(rejected(few));
+  params.max_through_fraction = 0.2;  // counting lines instead: the door's 18 of 80 reject the wall
+  EXPECT_TRUE(rejected(tallyAlong(1.5, 2.4)));
+  params.max_through_fraction = 1.0;
+  params.across_keyframes = false;
+  EXPECT_FALSE(rejected(tallyAlong(0.0, 4.0)));
+  params.across_keyframes = true;
+  params.enabled = false;
+  EXPECT_FALSE(rejected(tallyAlong(0.0, 4.0)));
+}
+
 }  // namespace
 }  // namespace mvp

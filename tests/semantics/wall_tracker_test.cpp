@@ -38,6 +38,24 @@ TEST(WallTracker, ConfirmsAWallRefittedAtThreeKeyframes) {
   EXPECT_NEAR(std::max(wall.p0.x(), wall.p1.x()), 5.0, 0.05);
 }
 
+TEST(WallTracker, ARejectedWallAbsorbsItsRefitsAndReturnsWhenTheEvidenceTurns) {
+  WallTracker tracker{WallTrackParams{}};
+  bool open_space = true;
+  const auto judge = [&](TrackedWall&) { return open_space; };
+  for (std::uint64_t kf = 1; kf <= 4; ++kf) {
+    tracker.update(kf, poseAt(1, 2, 0), {fit(M_PI / 2, 0.0, {0, 0}, {3, 0}, 30)});
+    EXPECT_EQ(tracker.judge(judge), 1u);
+  }
+  ASSERT_EQ(tracker.walls().size(), 1u);  // one wall, not a new one per re-fit
+  EXPECT_EQ(tracker.walls()[0].state, WallState::Rejected);
+  EXPECT_EQ(tracker.walls()[0].measurements.size(), 4u);
+  EXPECT_TRUE(tracker.confirmed().empty());
+  EXPECT_STREQ(toString(WallState::Rejected), "rejected");
+  open_space = false;
+  EXPECT_EQ(tracker.judge(judge), 0u);
+  EXPECT_EQ(tracker.confirmed().size(), 1u);  // re-fitted four times: confirmed again
+}
+
 TEST(WallTracker, KeepsEachKeyframesMeasurementInItsOwnFrame) {
   WallTracker tracker{WallTrackParams{}};
   const SE3 pose = poseAt(2, 3, 0.7);

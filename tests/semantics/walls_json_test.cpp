@@ -44,6 +44,22 @@ TEST(WallsJson, WritesWhatTheEvaluationReads) {
   EXPECT_NEAR(std::min(walls[0].face.p0.x(), walls[0].face.p1.x()), 0.0, 1e-12);
   EXPECT_FALSE(walls[0].plan_face.has_value());
   EXPECT_EQ(wallsJson(tracker.walls())["walls"][0]["observers"], nlohmann::json({3, 5}));
+  EXPECT_FALSE(walls[0].reference_stamp_s.has_value());  // no stamps given
+}
+
+TEST(WallsJson, EachWallNamesItsBestSupportedKeyframeAndItsStamp) {
+  WallTrackParams params;
+  params.confirm_fits = 1;
+  WallTracker tracker(params);
+  FittedWall weak = wallAlongX(), strong = wallAlongX();
+  strong.inliers.resize(60);
+  tracker.update(3, SE3(), {weak});
+  tracker.update(5, SE3(), {strong});
+  const nlohmann::json json = wallsJson(tracker.walls(), {}, {{3, 100.25}, {5, 101.5}});
+  ASSERT_EQ(json["walls"].size(), 1u);
+  EXPECT_EQ(json["walls"][0]["reference_keyframe"], 5);
+  EXPECT_DOUBLE_EQ(json["walls"][0]["reference_stamp_s"].get<double>(), 101.5);
+  EXPECT_FALSE(wallsJson(tracker.walls())["walls"][0].contains("reference_stamp_s"));
 }
 
 TEST(WallsJson, AMatchedWallCarriesItsPlanFace) {

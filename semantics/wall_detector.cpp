@@ -41,14 +41,14 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
   tracker_.update(keyframe, T_world_body, walls);
   if (params_.occlusion.enabled && params_.occlusion.across_keyframes) {
     rejected_ = tracker_.judge([&](TrackedWall& wall) {
-      if (tracker_.keyframesSinceRefit(wall) <= static_cast<std::uint64_t>(params_.occlusion.tally_window_keyframes)) {
-        const SightLineTally tally =
-            tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion);
-        wall.sight_lines_through.insert(wall.sight_lines_through.end(), tally.through.begin(), tally.through.end());
-        wall.sight_lines_ending.insert(wall.sight_lines_ending.end(), tally.ending.begin(), tally.ending.end());
+      // Outside the window neither its tally nor its extent changes (a re-fit or a merge reopens it):
+      // the last verdict stands.
+      if (tracker_.keyframesSinceRefit(wall) > static_cast<std::uint64_t>(params_.occlusion.tally_window_keyframes)) {
+        return wall.state == WallState::Rejected;
       }
-      return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, {wall.sight_lines_through, wall.sight_lines_ending},
-                                        params_.occlusion);
+      wall.sight_lines.add(
+          tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
+      return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
     });
   }
   return walls;

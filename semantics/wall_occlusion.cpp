@@ -5,6 +5,20 @@
 #include <optional>
 
 namespace mvp {
+namespace {
+
+// The segment p0-p1 of `plane` as an interval along the plane's horizontal direction `along`.
+struct Extent {
+  Eigen::Vector2d along;
+  double begin, end;
+};
+Extent extentOf(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
+  const Eigen::Vector3d n = plane.normal();
+  const Eigen::Vector2d along(-n.y(), n.x());
+  return {along, std::min(along.dot(p0), along.dot(p1)), std::max(along.dot(p0), along.dot(p1))};
+}
+
+}  // namespace
 
 WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   WallOcclusionParams p;
@@ -27,9 +41,7 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
 SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                double z_min, double z_max, const std::vector<SightLine>& sight_lines,
                                const WallOcclusionParams& params) {
-  const Eigen::Vector3d n = plane.normal();
-  const Eigen::Vector2d along(-n.y(), n.x());
-  const double e0 = std::min(along.dot(p0), along.dot(p1)), e1 = std::max(along.dot(p0), along.dot(p1));
+  const auto [along, e0, e1] = extentOf(plane, p0, p1);
   const double a0 = e0 + params.end_margin_m, a1 = e1 - params.end_margin_m;
   SightLineTally tally;
   for (const SightLine& s : sight_lines) {
@@ -57,9 +69,7 @@ bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2
   if (tally.through.size() < static_cast<std::size_t>(params.min_through_tracked)) return false;
   const double lines = static_cast<double>(tally.through.size() + tally.ending.size());
   if (static_cast<double>(tally.through.size()) > params.max_through_fraction * lines) return true;
-  const Eigen::Vector3d n = plane.normal();
-  const Eigen::Vector2d along(-n.y(), n.x());
-  const double e0 = std::min(along.dot(p0), along.dot(p1)), e1 = std::max(along.dot(p0), along.dot(p1));
+  const auto [along, e0, e1] = extentOf(plane, p0, p1);
   const std::size_t bins = static_cast<std::size_t>(std::ceil((e1 - e0) / params.bin_m)) + 1;
   std::vector<int> through(bins, 0), ending(bins, 0);
   const auto bin = [&](const Eigen::Vector2d& p) -> std::optional<std::size_t> {

@@ -47,6 +47,11 @@ struct SightLine {
 struct SightLineTally {
   std::vector<Eigen::Vector2d> through;  // crossings of lines through the segment (within extent and height) to a point behind it
   std::vector<Eigen::Vector2d> ending;   // points on the segment: within ending_band_m of the plane, inside its extent and height
+
+  void add(const SightLineTally& other) {
+    through.insert(through.end(), other.through.begin(), other.through.end());
+    ending.insert(ending.end(), other.ending.begin(), other.ending.end());
+  }
 };
 SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                double z_min, double z_max, const std::vector<SightLine>& sight_lines,

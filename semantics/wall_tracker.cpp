@@ -65,10 +65,7 @@ void WallTracker::absorb(TrackedWall* into, TrackedWall&& other) const {
   into->p1 = foot + std::max(a1, b1) * along;
   into->z_min = std::min(into->z_min, other.z_min);
   into->z_max = std::max(into->z_max, other.z_max);
-  into->sight_lines_through.insert(into->sight_lines_through.end(), other.sight_lines_through.begin(),
-                                   other.sight_lines_through.end());
-  into->sight_lines_ending.insert(into->sight_lines_ending.end(), other.sight_lines_ending.begin(),
-                                  other.sight_lines_ending.end());
+  into->sight_lines.add(other.sight_lines);
   for (WallMeasurement& m : other.measurements) {
     const auto same = std::find_if(into->measurements.begin(), into->measurements.end(),
                                    [&](const WallMeasurement& k) { return k.keyframe == m.keyframe; });
@@ -173,7 +170,7 @@ TrackedWall movedBy(const TrackedWall& wall, const SE3& delta) {
   const Eigen::Vector2d foot = moved.plane.distance * n;
   moved.p0 = foot + along.dot(p0.head<2>()) * along;
   moved.p1 = foot + along.dot(p1.head<2>()) * along;
-  for (auto* points : {&moved.sight_lines_through, &moved.sight_lines_ending}) {
+  for (auto* points : {&moved.sight_lines.through, &moved.sight_lines.ending}) {
     for (Eigen::Vector2d& p : *points) p = move(p).head<2>();
   }
   return moved;

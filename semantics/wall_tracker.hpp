@@ -15,6 +15,7 @@
 #include "core/config/config.hpp"
 #include "core/geometry/se3.hpp"
 #include "semantics/vertical_wall_fitter.hpp"
+#include "semantics/wall_occlusion.hpp"
 
 namespace mvp {
 
@@ -49,7 +50,7 @@ struct TrackedWall {
   int best_inliers = 0;
   // Where the sight lines of the keyframes around its re-fits passed through it and ended on it (world,
   // horizontal; the occlusion check across keyframes).
-  std::vector<Eigen::Vector2d> sight_lines_through, sight_lines_ending;
+  SightLineTally sight_lines;
   std::vector<WallMeasurement> measurements;  // one per observing keyframe, in keyframe order
   std::uint64_t last_keyframe = 0;
   std::uint64_t last_update = 0;  // index of the update() call that last re-fitted it

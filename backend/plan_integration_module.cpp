@@ -112,6 +112,8 @@ class PlanIntegrationModule : public Module {
  private:
   void follow(const MapViewMessage& view) {
     if (!view.keyframe) return;
+    // A new map that is not inertial yet may still be merged back into this one (inertial map merging).
+    if (map_ && view.map != *map_ && !view.inertial) return;
     if (!map_ || view.map != *map_) {
       map_ = view.map;  // a new map: its own frame, nothing of the old one carries over
       covisibility_.clear();

@@ -144,7 +144,27 @@ void readImu(const ConfigNode& n, ImuParams* i) {
   i->gravity = n.getInRange("gravity", i->gravity, 9.7, 9.9);
 }
 
+void readFaults(const ConfigNode& n, FaultParams* f) {
+  for (const ConfigNode& d : n.list("dark", true)) {
+    DarkInterval dark;
+    dark.start_s = d.getInRange("start_s", 0.0, 1e5);
+    dark.duration_s = d.getInRange("duration_s", 0.0, 1e5);
+    dark.brightness = d.getInRange("brightness", dark.brightness, 0.0, 1.0);
+    f->dark.push_back(dark);
+  }
+}
+
 }  // namespace
+
+bool FaultParams::isDark(double since_start_s, double* brightness) const {
+  for (const DarkInterval& d : dark) {
+    if (since_start_s >= d.start_s && since_start_s < d.start_s + d.duration_s) {
+      *brightness = d.brightness;
+      return true;
+    }
+  }
+  return false;
+}
 
 Scenario loadScenario(const std::string& path) {
   std::error_code ec;
@@ -170,6 +190,7 @@ Scenario loadScenario(const std::string& path) {
   s.init_pose_error.xy_sigma_m = init_error.getInRange("xy_sigma_m", 0.0, 0.0, 10.0);
   s.init_pose_error.yaw_sigma_deg = init_error.getInRange("yaw_sigma_deg", 0.0, 0.0, 90.0);
   s.init_pose_time_offset_s = root.getInRange("init_pose_time_offset_s", s.init_pose_time_offset_s, 0.0, 1e4);
+  readFaults(root.child("faults", true), &s.faults);
   config.rejectUnusedKeys();
   return s;
 }

@@ -98,6 +98,17 @@ struct ImuParams {
   double gravity = 9.81;
 };
 
+// Faults injected into the rendered sequence, to exercise losing and recovering the track.
+struct DarkInterval {
+  double start_s = 0.0;      // after the first frame
+  double duration_s = 0.0;
+  double brightness = 0.02;  // what is left of the image: the lights going out, not a black test card
+};
+struct FaultParams {
+  std::vector<DarkInterval> dark;
+  bool isDark(double since_start_s, double* brightness) const;
+};
+
 struct InitPoseError {
   double xy_sigma_m = 0.0;
   double yaw_sigma_deg = 0.0;
@@ -118,6 +129,7 @@ struct Scenario {
   ImuParams imu;
   InitPoseError init_pose_error;
   double init_pose_time_offset_s = 5.0;
+  FaultParams faults;
 };
 
 // Loads and checks a scenario file; throws mvp::Error naming the file and the key.

@@ -111,9 +111,12 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     for (std::size_t f = 0; f < site.frame_times.size(); ++f) {
       std::vector<RenderedView> views;
       std::vector<int> seen(site.model.wall_runs.size(), 0);
+      double brightness = 1.0;
+      const bool dark = scenario.faults.isDark(site.frame_times[f] - site.frame_times.front(), &brightness);
       for (std::size_t c = 0; c < cameras; ++c) {
         views.push_back(renderSiteFrame(site, renderer, c, f));
-        for (std::size_t r = 0; r < seen.size(); ++r) seen[r] = std::max(seen[r], views.back().wall_run_pixels[r]);
+        if (dark) views.back().image.convertTo(views.back().image, -1, brightness);
+        for (std::size_t r = 0; r < seen.size(); ++r) seen[r] = dark ? seen[r] : std::max(seen[r], views.back().wall_run_pixels[r]);
       }
       for (std::size_t r = 0; r < seen.size(); ++r) visibility.frames_seen[r] += seen[r] >= threshold ? 1 : 0;
       // PNG encoding of frame f overlaps the rendering of frame f + 1.

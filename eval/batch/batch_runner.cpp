@@ -52,6 +52,20 @@ bool ensureDataset(const BatchJob& job, const std::string& dataset_dir, const Re
   return true;
 }
 
+// The SLAM's robustness figures from the run's run.json (the paper's initialization and robustness
+// table): null where the run has no SLAM module.
+nlohmann::json slamFigures(const fs::path& run_json) {
+  nlohmann::json figures = nlohmann::json::object();
+  if (!fs::exists(run_json)) return figures;
+  const nlohmann::json run = readJsonFile(run_json.string());
+  const nlohmann::json::json_pointer slam("/modules/slam");
+  if (!run.contains(slam)) return figures;
+  for (const char* key : {"time_to_metric_scale_s", "initializer", "map_resets", "maps_merged", "inertial_initialized"}) {
+    figures[key] = run.at(slam).value(key, nlohmann::json(nullptr));
+  }
+  return figures;
+}
+
 void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& run, const EvaluationRequest& evaluation,
             DatasetLocks& locks) {
   const fs::path report_path = fs::path(result.run_dir) / "report.json";
@@ -77,6 +91,7 @@ void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& r
   request.dataset_dir = result.dataset_dir;
   request.run_dir = result.run_dir;
   nlohmann::json report = reportJson(evaluateRun(request));
+  report["slam"] = slamFigures(fs::path(result.run_dir) / "run.json");
   report["job"] = {{"scenario", result.job.scenario}, {"config", result.job.config}, {"seed", result.job.seed},
                    {"dataset", datasetKey(result.job)}, {"run_fingerprint", result.job.run_fingerprint}};
   writeJsonFile(report_path.string(), report);  // last: its presence means the job is finished

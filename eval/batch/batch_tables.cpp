@@ -30,6 +30,9 @@ const std::vector<BatchMetric>& batchMetrics() {
       {"RPE/10m [m]", "/rpe_10m_trans_rmse_m"},
       {"wall det. F1", "/wall_detection/f1"},
       {"wall match F1", "/wall_matching/f1"},
+      {"metric scale [s]", "/slam/time_to_metric_scale_s"},
+      {"map resets", "/slam/map_resets"},
+      {"maps merged", "/slam/maps_merged"},
   };
   return metrics;
 }

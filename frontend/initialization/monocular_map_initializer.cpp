@@ -9,7 +9,24 @@ MonocularMapInitializerParams MonocularMapInitializerParams::fromConfig(const Co
   p.camera = node.getInRange<int>("camera", p.camera, 0, 16);
   p.matcher = WindowMatcherParams::fromConfig(node.child("matcher", true));
   p.two_view = TwoViewInitializerParams::fromConfig(node.child("two_view", true));
+  if (node.has("strategies")) {
+    p.strategies.clear();
+    for (const std::string& name : node.get<std::vector<std::string>>("strategies")) {
+      if (name == "two_view") {
+        p.strategies.push_back(TwoViewStrategy::kStandard);
+      } else if (name == "gyro_two_view") {
+        p.strategies.push_back(TwoViewStrategy::kGyroAided);
+      } else {
+        node.fail("strategies", "expected two_view or gyro_two_view, got '" + name + "'");
+      }
+    }
+    if (p.strategies.empty()) node.fail("strategies", "needs at least one strategy");
+  }
   return p;
+}
+
+const char* strategyName(TwoViewStrategy strategy) {
+  return strategy == TwoViewStrategy::kGyroAided ? "gyro_two_view" : "two_view";
 }
 
 MonocularMapInitResult initializeMonocularMap(Map& map, const RigFrame& a, const RigFrame& b, const Rig& rig,
@@ -32,7 +49,14 @@ MonocularMapInitResult initializeMonocularMap(Map& map, const RigFrame& a, const
     fa.push_back(a.cameras[c].bearings[static_cast<std::size_t>(m.a)]);
     fb.push_back(b.cameras[c].bearings[static_cast<std::size_t>(m.b)]);
   }
-  const TwoViewResult two_view = initializeTwoView(fa, fb, params.two_view);
+  TwoViewResult two_view;
+  for (const TwoViewStrategy strategy : params.strategies) {
+    two_view = strategy == TwoViewStrategy::kGyroAided
+                   ? initializeTwoViewWithRotation(fa, fb, R_b_a.transpose(), params.two_view)
+                   : initializeTwoView(fa, fb, params.two_view);
+    result.strategy = strategy;
+    if (two_view.success) break;
+  }
   if (!two_view.success) {
     result.failure = two_view.failure;
     return result;

@@ -15,12 +15,20 @@
 
 namespace mvp {
 
+// How the two views' relative pose is found: `two_view` is the standard five-point RANSAC on the
+// matches; `gyro_two_view` takes the rotation from the gyro and fits only the translation direction
+// (two-point RANSAC), the paper's fallback for starts at rest or turning.
+enum class TwoViewStrategy { kStandard, kGyroAided };
+const char* strategyName(TwoViewStrategy strategy);
+
 struct MonocularMapInitializerParams {
   int camera = 0;  // the rig camera that initializes
   WindowMatcherParams matcher;
   TwoViewInitializerParams two_view;
+  // Tried in this order on each frame pair; the first that succeeds builds the map.
+  std::vector<TwoViewStrategy> strategies{TwoViewStrategy::kStandard};
 
-  // Keys: camera, matcher {..}, two_view {..}; all optional.
+  // Keys: camera, matcher {..}, two_view {..}, strategies [two_view | gyro_two_view, ...]; all optional.
   static MonocularMapInitializerParams fromConfig(const ConfigNode& node);
 };
 
@@ -36,6 +44,7 @@ struct MonocularMapInitResult {
   KeyFrameId second = 0;
   std::size_t matches = 0;
   std::size_t points = 0;
+  TwoViewStrategy strategy = TwoViewStrategy::kStandard;  // the one that succeeded
 };
 
 // `dR_imu` is the gyro's rotation from a to b (R_world_imu_a^T R_world_imu_b, e.g. the preintegrated

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <opengv/relative_pose/CentralRelativeAdapter.hpp>
 #include <opengv/sac/Ransac.hpp>
 #include <opengv/sac_problems/relative_pose/CentralRelativePoseSacProblem.hpp>
+#include <opengv/sac_problems/relative_pose/TranslationOnlySacProblem.hpp>
 
 #include "core/error.hpp"
 #include "frontend/geometry/bearing_triangulation.hpp"
@@ -16,6 +18,8 @@ namespace mvp {
 namespace {
 
 using SacProblem = opengv::sac_problems::relative_pose::CentralRelativePoseSacProblem;
+using KnownRotationSacProblem = opengv::sac_problems::relative_pose::TranslationOnlySacProblem;
+using AnySacProblem = opengv::sac::SampleConsensusProblem<opengv::transformation_t>;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 SacProblem::Algorithm algorithm(TwoViewInitializerParams::Solver solver) {
@@ -58,8 +62,12 @@ TwoViewInitializerParams TwoViewInitializerParams::fromConfig(const ConfigNode& 
   return p;
 }
 
-TwoViewResult initializeTwoView(const std::vector<Eigen::Vector3d>& bearings_a,
-                                const std::vector<Eigen::Vector3d>& bearings_b, const TwoViewInitializerParams& params) {
+namespace {
+
+// RANSAC on the full relative pose, or on the translation alone when R_a_b is known (the gyro's), then
+// the same refinement, triangulation and acceptance checks.
+TwoViewResult solveTwoView(const std::vector<Eigen::Vector3d>& bearings_a, const std::vector<Eigen::Vector3d>& bearings_b,
+                           const std::optional<Eigen::Matrix3d>& R_a_b, const TwoViewInitializerParams& params) {
   if (bearings_a.size() != bearings_b.size()) {
     throw Error("two-view initialization", "", "the two bearing lists differ in length");
   }
@@ -74,11 +82,15 @@ TwoViewResult initializeTwoView(const std::vector<Eigen::Vector3d>& bearings_a,
 
   opengv::bearingVectors_t a(bearings_a.begin(), bearings_a.end());
   opengv::bearingVectors_t b(bearings_b.begin(), bearings_b.end());
-  opengv::relative_pose::CentralRelativeAdapter adapter(a, b);
+  opengv::relative_pose::CentralRelativeAdapter adapter(a, b, R_a_b.value_or(Eigen::Matrix3d::Identity()));
   // OpenGV's distance is 1 - cos of the ray error.
   const double threshold = 1.0 - std::cos(params.inlier_angle_deg * kDeg);
-  opengv::sac::Ransac<SacProblem> ransac;
-  ransac.sac_model_ = std::make_shared<SacProblem>(adapter, algorithm(params.solver), /*randomSeed=*/false);
+  opengv::sac::Ransac<AnySacProblem> ransac;
+  if (R_a_b) {
+    ransac.sac_model_ = std::make_shared<KnownRotationSacProblem>(adapter, /*randomSeed=*/false);
+  } else {
+    ransac.sac_model_ = std::make_shared<SacProblem>(adapter, algorithm(params.solver), /*randomSeed=*/false);
+  }
   ransac.threshold_ = threshold;
   ransac.max_iterations_ = params.max_iterations;
   if (!ransac.computeModel() || ransac.inliers_.size() < 8) return failed(result, "RANSAC found no relative pose");
@@ -123,6 +135,19 @@ TwoViewResult initializeTwoView(const std::vector<Eigen::Vector3d>& bearings_a,
   }
   result.success = true;
   return result;
+}
+
+}  // namespace
+
+TwoViewResult initializeTwoView(const std::vector<Eigen::Vector3d>& bearings_a,
+                                const std::vector<Eigen::Vector3d>& bearings_b, const TwoViewInitializerParams& params) {
+  return solveTwoView(bearings_a, bearings_b, std::nullopt, params);
+}
+
+TwoViewResult initializeTwoViewWithRotation(const std::vector<Eigen::Vector3d>& bearings_a,
+                                            const std::vector<Eigen::Vector3d>& bearings_b, const Eigen::Matrix3d& R_a_b,
+                                            const TwoViewInitializerParams& params) {
+  return solveTwoView(bearings_a, bearings_b, R_a_b, params);
 }
 
 }  // namespace mvp

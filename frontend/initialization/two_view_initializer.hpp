@@ -43,4 +43,12 @@ TwoViewResult initializeTwoView(const std::vector<Eigen::Vector3d>& bearings_a,
                                 const std::vector<Eigen::Vector3d>& bearings_b,
                                 const TwoViewInitializerParams& params);
 
+// The gyro-aided variant: the rotation R_a_b (view b in view a) is given, so RANSAC fits only the
+// translation direction from two correspondences (OpenGV's TranslationOnlySacProblem); refinement,
+// triangulation and the checks are the same. No homography/fundamental choice and no rotation to
+// confuse with translation at low parallax.
+TwoViewResult initializeTwoViewWithRotation(const std::vector<Eigen::Vector3d>& bearings_a,
+                                            const std::vector<Eigen::Vector3d>& bearings_b, const Eigen::Matrix3d& R_a_b,
+                                            const TwoViewInitializerParams& params);
+
 }  // namespace mvp

@@ -31,6 +31,12 @@ void Atlas::setActiveMap(MapId id) {
   active_ = &chosen;
 }
 
+void Atlas::eraseMap(MapId id) {
+  const std::lock_guard lock(mutex_);
+  if (active_ && active_->id() == id) throw Error("atlas", "", "map " + std::to_string(id) + " is the active one");
+  std::erase_if(maps_, [&](const std::unique_ptr<Map>& m) { return m->id() == id; });
+}
+
 Map& Atlas::map(MapId id) {
   const std::lock_guard lock(mutex_);
   for (const auto& m : maps_) {

@@ -24,6 +24,9 @@ class Atlas {
   Map& activeMap();
   const Map& activeMap() const;
   void setActiveMap(MapId id);
+  // Drops a map that is not the active one (one merged into another, left empty). Nothing may hold a
+  // reference to it or its lock.
+  void eraseMap(MapId id);
   Map& map(MapId id);
   std::size_t mapCount() const;
   std::vector<MapId> mapIds() const;

@@ -36,6 +36,17 @@ KeyFrameId Map::addKeyFrame(KeyFrame keyframe) {
   return id;
 }
 
+void Map::absorb(Map& other) {
+  for (const auto& [id, kf] : other.keyframes_) {
+    if (hasKeyFrame(id)) fail(id_, "keyframe " + std::to_string(id) + " of map " + std::to_string(other.id_) + " is here already");
+  }
+  for (const auto& [id, point] : other.points_) {
+    if (hasMapPoint(id)) fail(id_, "map point " + std::to_string(id) + " of map " + std::to_string(other.id_) + " is here already");
+  }
+  keyframes_.merge(other.keyframes_);
+  points_.merge(other.points_);
+}
+
 MapPointId Map::addMapPoint(const Eigen::Vector3d& position, const Observation& reference, const Rig& rig) {
   checkObservation(reference);
   if (slot(reference)) fail(id_, describe(reference) + " already observes a point");

@@ -49,6 +49,9 @@ class Map {
   // observe `into` are dropped) and its tracking statistics add to `into`'s, then `from` is erased and
   // `into`'s descriptor and geometry updated.
   void replaceMapPoint(MapPointId from, MapPointId into, const Rig& rig);
+  // Map merging: every keyframe and point of `other` moves into this map with its id (ids come from the
+  // Atlas's one IdSource), leaving `other` empty. Throws mvp::Error when an id is in both.
+  void absorb(Map& other);
 
   // The observation's descriptor with the least median Hamming distance to the others.
   void updateDescriptor(MapPointId point);

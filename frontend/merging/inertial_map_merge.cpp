@@ -30,11 +30,32 @@ NavState deadReckonTo(const NavState& last, const ImuBias& bias, const std::vect
 
 Pose4Dof inertialMergeTransform(const NavState& last_in_old, const ImuBias& bias, const std::vector<ImuSample>& samples,
                                 const SE3& first_in_new, double t_first, const Eigen::Vector3d& gravity_world) {
-  const NavState predicted = deadReckonTo(last_in_old, bias, samples, t_first, gravity_world);
+  return mergeTransform(deadReckonTo(last_in_old, bias, samples, t_first, gravity_world), first_in_new);
+}
+
+Pose4Dof mergeTransform(const NavState& predicted_in_old, const SE3& first_in_new) {
   Pose4Dof transform;
-  transform.yaw = wrapAngle(yawOf(predicted.R_world_imu) - yawOf(first_in_new.rotation()));
-  transform.t = predicted.p_world - rotationFromYaw(transform.yaw) * first_in_new.translation();
+  transform.yaw = wrapAngle(yawOf(predicted_in_old.R_world_imu) - yawOf(first_in_new.rotation()));
+  transform.t = predicted_in_old.p_world - rotationFromYaw(transform.yaw) * first_in_new.translation();
   return transform;
+}
+
+void moveMapRigidly(Map& map, const Pose4Dof& transform) {
+  const Eigen::Matrix3d R = rotationFromYaw(transform.yaw);
+  for (const auto& [id, entry] : map.keyFrames()) {
+    KeyFrame& kf = map.keyFrame(id);
+    kf.T_world_imu = applyCorrection(transform, kf.T_world_imu);
+    kf.velocity = R * kf.velocity;
+    if (kf.plan_prior) {
+      kf.plan_prior->target = applyCorrection(transform, kf.plan_prior->target);
+      for (Eigen::Vector3d& normal : kf.plan_prior->normals) normal = R * normal;
+    }
+  }
+  for (const auto& [id, entry] : map.mapPoints()) {
+    MapPoint& point = map.mapPoint(id);
+    point.position = R * point.position + transform.t;
+    point.normal = R * point.normal;
+  }
 }
 
 }  // namespace mvp

@@ -9,6 +9,7 @@
 #include "core/geometry/pose4dof.hpp"
 #include "core/imu.hpp"
 #include "core/imu_strapdown.hpp"
+#include "frontend/map/map.hpp"
 
 namespace mvp {
 
@@ -17,9 +18,17 @@ namespace mvp {
 NavState deadReckonTo(const NavState& last, const ImuBias& bias, const std::vector<ImuSample>& samples, double t,
                       const Eigen::Vector3d& gravity_world);
 
-// T_old_new, the 4-DoF transform taking poses of the new map into the old map's frame: the keyframe
-// `first_in_new` (new map, at time `t_first`) lands on `last_in_old` dead-reckoned to that time.
+// T_old_new, the 4-DoF transform taking poses of the new map into the old map's frame: the new map's
+// first keyframe `first_in_new` lands (in yaw and position) on `predicted_in_old`, the old map's last
+// keyframe dead-reckoned to that keyframe's time.
+Pose4Dof mergeTransform(const NavState& predicted_in_old, const SE3& first_in_new);
+
+// The same from the samples: `last_in_old` dead-reckoned to `t_first`, the time of `first_in_new`.
 Pose4Dof inertialMergeTransform(const NavState& last_in_old, const ImuBias& bias, const std::vector<ImuSample>& samples,
                                 const SE3& first_in_new, double t_first, const Eigen::Vector3d& gravity_world);
+
+// Moves the whole map by `transform`, once: keyframe poses, velocities and plan-prior targets, point
+// positions and viewing directions. Its internal geometry is unchanged.
+void moveMapRigidly(Map& map, const Pose4Dof& transform);
 
 }  // namespace mvp

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/geometry/gravity.hpp"
 #include "frontend/matching/projection_matcher.hpp"
+#include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/plan_correction.hpp"
 
 namespace mvp {
@@ -85,6 +86,8 @@ RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& image
 
 void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& images) {
   rethrowMappingFailure();
+  if (merge_pending_) mergeIntoLostMap();
+  if (!first_frame_t_) first_frame_t_ = t;
   std::size_t index = 0;
   {
     const std::lock_guard lock(frames_mutex_);
@@ -187,7 +190,12 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
     if (premap_.size() >= static_cast<std::size_t>(params_.max_premap_frames)) premap_.erase(premap_.begin());
     premap_.push_back({i, std::move(f)});
   };
-  if (!init_reference_ || frame.t - init_reference_->frame.t > params_.init_window_s) {
+  // A reference without enough features to triangulate a map from (a dark frame) is replaced at once.
+  const auto usable = [&](const RigFrame& f) {
+    return f.cameras[static_cast<std::size_t>(params_.initializer.camera)].size() >=
+           static_cast<std::size_t>(params_.initializer.two_view.min_triangulated);
+  };
+  if (!init_reference_ || frame.t - init_reference_->frame.t > params_.init_window_s || !usable(init_reference_->frame)) {
     init_reference_ = PendingFrame{index, frame};
     keep(std::move(frame), index);
     return;
@@ -209,7 +217,9 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
     keep(std::move(frame), index);
     return;
   }
-  spdlog::debug("map initialized at t={:.2f} s: {} points from {} matches", frame.t, result.points, result.matches);
+  spdlog::debug("map initialized at t={:.2f} s by {}: {} points from {} matches", frame.t, strategyName(result.strategy),
+                result.points, result.matches);
+  if (counters_.initializer.empty()) counters_.initializer = strategyName(result.strategy);
   map_ready_ = true;
   setFrame(init_reference_->index, {a.t, result.first, SE3(), true});
   setFrame(index, {frame.t, result.second, SE3(), true});
@@ -412,7 +422,7 @@ void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, co
   auto view = std::make_shared<MapViewMessage>();
   view->t = frame.t;
   view->map = map.id();
-  view->inertial = inertial_initialized_;
+  view->inertial = inertial_initialized_ && !merge_pending_;
   view->T_world_imu = tracked.T_world_imu;
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
@@ -432,7 +442,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   if (!map_view_ || map_view_->map != atlas_.activeMap().id()) return;
   if (!map.hasKeyFrame(keyframe)) return;
   map_view_->keyframe = keyframe;
-  map_view_->inertial = inertial_initialized_;
+  map_view_->inertial = inertial_initialized_ && !merge_pending_;
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
@@ -639,10 +649,12 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   applyInertialAlignment(map, chain, result);
   inertial_initialized_ = true;
   inertial_init_time_ = map.keyFrame(chain.back()).t;
+  if (!metric_scale_t_) metric_scale_t_ = inertial_init_time_.load();
   counters_.inertial_scale = result.scale;
   spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f}, |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
                 inertial_init_time_, result.scale, result.bias.gyro.norm(), result.bias.accel.norm());
   fullInertialBundleAdjustment(map);
+  if (lost_map_) merge_pending_ = true;
 }
 
 // Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
@@ -692,7 +704,7 @@ void VisualInertialSlam::refineInertial(Map& map) {
   const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
   const bool on_plan = std::any_of(map.keyFrames().begin(), map.keyFrames().end(),
                                    [](const auto& entry) { return entry.second.plan_prior.has_value(); });
-  if (params_.refine_scale && !on_plan && chain.size() >= 3) {
+  if (params_.refine_scale && !on_plan && !map_frame_held_ && chain.size() >= 3) {
     const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
     if (result.success) {
       applyInertialAlignment(map, chain, result);
@@ -717,6 +729,19 @@ void VisualInertialSlam::fullInertialBundleAdjustment(Map& map) {
 void VisualInertialSlam::resetMap() {
   waitForMapping();
   spdlog::debug("tracking lost for more than {} s: starting a new map", params_.max_lost_s);
+  // A map given up once inertial waits for the next one; a later map given up before its IMU was
+  // initialized leaves the wait to the map after it.
+  if (params_.merge_maps && inertial_initialized_ && last_keyframe_) {
+    const Map& map = atlas_.activeMap();
+    const std::shared_lock lock(map.mutex());
+    const KeyFrame& last = map.keyFrame(*last_keyframe_);
+    NavState state;
+    state.t = last.t;
+    state.R_world_imu = last.T_world_imu.rotation();
+    state.p_world = last.T_world_imu.translation();
+    state.v_world = last.velocity;
+    lost_map_ = LostMap{map.id(), state, last.bias};
+  }
   atlas_.createMap();
   map_ready_ = false;
   last_keyframe_.reset();
@@ -727,7 +752,47 @@ void VisualInertialSlam::resetMap() {
   recent_points_.clear();
   inertial_initialized_ = false;
   refinements_done_ = 0;
+  map_frame_held_ = false;
   ++counters_.map_resets;
+}
+
+void VisualInertialSlam::mergeIntoLostMap() {
+  waitForMapping();
+  merge_pending_ = false;
+  const LostMap lost = *std::exchange(lost_map_, std::nullopt);
+  Map& map = atlas_.activeMap();
+  Map& old = atlas_.map(lost.map);
+  const MapId new_id = map.id();
+  Pose4Dof transform;
+  {
+    const std::scoped_lock lock(map.mutex(), old.mutex());
+    const KeyFrame& first = map.keyFrames().begin()->second;
+    const double gap = first.t - lost.last.t;
+    const std::optional<NavState> predicted = gap <= params_.merge_max_gap_s
+                                                  ? imu_.propagate(lost.last, lost.bias, first.t, preintegration_.gravity)
+                                                  : std::nullopt;
+    if (!predicted) {
+      ++counters_.merges_refused;
+      spdlog::debug("map {} not merged into map {}: {:.1f} s of dead reckoning", new_id, lost.map, gap);
+      return;
+    }
+    transform = mergeTransform(*predicted, first.T_world_imu);
+    moveMapRigidly(map, transform);
+    old.absorb(map);
+    counters_.merge_gaps_s.push_back(gap);
+  }
+  atlas_.setActiveMap(old.id());
+  atlas_.eraseMap(new_id);
+  // The motion model's frames are world poses outside the map: they move with it.
+  for (auto* tracked : {&last_tracked_, &before_last_tracked_}) {
+    if (*tracked) (*tracked)->second = applyCorrection(transform, (*tracked)->second);
+  }
+  ++map_moves_;
+  map_frame_held_ = true;
+  ++counters_.maps_merged;
+  spdlog::debug("map {} merged into map {} after {:.2f} s of dead reckoning: yaw {:.1f} deg, shift ({:.2f} {:.2f} {:.2f}) m",
+                new_id, old.id(), counters_.merge_gaps_s.back(), transform.yaw * 180.0 / M_PI, transform.t.x(),
+                transform.t.y(), transform.t.z());
 }
 
 std::optional<SE3> VisualInertialSlam::framePose(std::size_t index) const {
@@ -778,6 +843,12 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"relocalized", counters_.relocalized},
           {"frames_tracked_before_the_map", counters_.premap_tracked},
           {"map_resets", counters_.map_resets},
+          {"maps_merged", counters_.maps_merged},
+          {"merges_refused", counters_.merges_refused},
+          {"merge_dead_reckoning_s", counters_.merge_gaps_s},
+          {"initializer", counters_.initializer},
+          {"time_to_metric_scale_s", metric_scale_t_ && first_frame_t_ ? nlohmann::json(*metric_scale_t_ - *first_frame_t_)
+                                                                        : nlohmann::json(nullptr)},
           {"keyframes_created", counters_.keyframes},
           {"keyframes_in_map", map.keyFrames().size()},
           {"keyframes_culled", counters_.keyframes_culled},

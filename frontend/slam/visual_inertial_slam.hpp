@@ -111,6 +111,14 @@ struct VisualInertialSlamParams {
   double max_dead_reckoning_s = 5.0;
   // Before the IMU is initialized a lost map has nothing to carry it on: given up after this.
   double max_lost_before_imu_s = 0.3;
+  // Inertial map merging (paper Sec. III-B): a map given up once inertial is kept, and the next map is
+  // merged into it as soon as that one is inertial, by the 4-DoF transform from the IMU's dead reckoning
+  // of the old map's last keyframe to the new map's first. Off: the new map stays on its own (ORB-SLAM3's
+  // behaviour without place recognition; the frames of the old map lose their poses).
+  bool merge_maps = true;
+  // Dead reckoning longer than this is not trusted to place the new map (position error ~ t^3 from the
+  // gyro bias): the new map then stays on its own.
+  double merge_max_gap_s = 10.0;
 
   static VisualInertialSlamParams fromConfig(const ConfigNode& node);
 };
@@ -149,7 +157,6 @@ class VisualInertialSlam {
   std::optional<SE3> propagatedPose(double t) const;
   double frameTime(std::size_t index) const;
   bool inertialInitialized() const { return inertial_initialized_; }
-  double inertialInitTime() const { return inertial_init_time_; }
   const Map& map() const { return atlas_.activeMap(); }
   // What the last processFrame's frame did to the map, once: its matched points when it was tracked and
   // the local map when it became a keyframe. Nothing for frames not tracked.
@@ -204,6 +211,9 @@ class VisualInertialSlam {
   void cullKeyFrames(Map& map, KeyFrameId keyframe);
   void fullInertialBundleAdjustment(Map& map);
   void resetMap();
+  // Once the new map is inertial, moves it into the map given up before it (tracking's thread, with
+  // local mapping idle).
+  void mergeIntoLostMap();
 
   const Rig& rig_;
   VisualInertialSlamParams params_;
@@ -229,6 +239,19 @@ class VisualInertialSlam {
   std::size_t refinements_done_ = 0;
   std::shared_ptr<MapViewMessage> map_view_;
   double last_relocalization_attempt_ = -1e18;
+  // The map given up while inertial, and its last keyframe's state, waiting for the next map to merge.
+  struct LostMap {
+    MapId map;
+    NavState last;
+    ImuBias bias;
+  };
+  std::optional<LostMap> lost_map_;
+  // Set by local mapping when the new map becomes inertial while a lost map waits: its views are not
+  // published as inertial until the merge (followers would start over on a map about to disappear).
+  std::atomic<bool> merge_pending_ = false;
+  // A merged map is held in the first map's frame: the refinements no longer rescale or re-level it.
+  bool map_frame_held_ = false;
+  std::optional<double> first_frame_t_, metric_scale_t_;
 
   // Local mapping's thread and its queue of keyframes (threaded mode).
   std::thread mapper_;
@@ -244,10 +267,13 @@ class VisualInertialSlam {
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
+    std::size_t maps_merged = 0, merges_refused = 0;
+    std::vector<double> merge_gaps_s;  // dead-reckoned span of each merge
     double inertial_scale = 0.0;
     std::vector<double> refined_scales;  // each refinement's scale factor
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
+    std::string initializer;  // the two-view strategy that built the first map
   } counters_;
 };
 

@@ -99,12 +99,9 @@ class VisualInertialSlamModule : public Module {
     r["frames_given_to_slam"] = tracked_index_.size();
     r["output"] = "every frame, from the final keyframe estimates at the end of the run";
     r["anchor"] = anchor_;
-    r["initializer"] = "two_view";
-    r["maps"] = slam_ ? 1 + r.value("map_resets", 0) : 0;
+    // Maps left in the Atlas: each reset starts one, each merge joins one back.
+    r["maps"] = slam_ ? 1 + r.value("map_resets", 0) - r.value("maps_merged", 0) : 0;
     r["keyframes"] = r.value("keyframes_in_map", 0);
-    if (slam_ && slam_->inertialInitialized() && !times_.empty()) {
-      r["time_to_metric_scale_s"] = slam_->inertialInitTime() - (times_.front() + time_shift_s_);
-    }
     return r;
   }
 

@@ -46,6 +46,8 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.lost_keyframe_interval_s = node.getInRange<double>("lost_keyframe_interval_s", p.lost_keyframe_interval_s, 0.01, 10.0);
   p.max_dead_reckoning_s = node.getInRange<double>("max_dead_reckoning_s", p.max_dead_reckoning_s, 0.0, 1000.0);
   p.max_lost_before_imu_s = node.getInRange<double>("max_lost_before_imu_s", p.max_lost_before_imu_s, 0.0, 60.0);
+  p.merge_maps = node.get<bool>("merge_maps", p.merge_maps);
+  p.merge_max_gap_s = node.getInRange<double>("merge_max_gap_s", p.merge_max_gap_s, 0.0, 1000.0);
   return p;
 }
 

@@ -175,6 +175,46 @@ TEST(VisualInertialSlam, SurvivesBlackFramesAMissingCameraAndAnImuGap) {
   EXPECT_GE(evaluate(dataset, run).coverage, 0.9) << report.dump(1);
 }
 
+// Lost for good: 2 s of black frames from t = 8 s, with the map given up after 1.5 s lost (3 s as shipped:
+// the 15 s sequence leaves no time for that), so a second map starts after the dark. Once it is
+// inertial it is merged into the first through the IMU's dead reckoning across the loss: every frame
+// keeps its pose in the first map's (anchored) frame. Without merging the first map's frames lose theirs.
+TEST(VisualInertialSlam, MergesTheMapStartedAfterALossIntoTheFirstThroughTheImu) {
+  const std::string dir = test::scratchDir();
+  const std::string dataset = copyDataset(shortSequence(), dir + "/dark");
+  for (const char* camera : {"cam0", "cam1"}) {
+    std::vector<fs::path> images;
+    for (const auto& entry : fs::directory_iterator(dataset + "/" + camera + "/data")) images.push_back(entry.path());
+    std::sort(images.begin(), images.end());
+    for (std::size_t i = 120; i < 150 && i < images.size(); ++i) {
+      const cv::Mat image = cv::imread(images[i].string(), cv::IMREAD_UNCHANGED);
+      cv::imwrite(images[i].string(), cv::Mat::zeros(image.size(), image.type()));
+    }
+  }
+  const std::string merged = dir + "/merged", separate = dir + "/separate";
+  const nlohmann::json report = runVio(dataset, merged, {"modules.slam.params.slam.max_lost_s=1.5"});
+  const nlohmann::json& slam = report["modules"]["slam"];
+  EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 1u) << slam.dump(1);
+  EXPECT_EQ(slam["maps_merged"].get<std::size_t>(), 1u) << slam.dump(1);
+  ASSERT_EQ(slam["merge_dead_reckoning_s"].size(), 1u);
+  EXPECT_LT(slam["merge_dead_reckoning_s"][0].get<double>(), 4.0);
+  const eval::TrajectoryEvaluation e = evaluate(dataset, merged);
+  EXPECT_GE(e.coverage, 0.99);
+  EXPECT_LT(e.ape_3d.rmse, 0.4) << slam.dump(1);
+  EXPECT_LT(e.ape_2d.rmse, 0.6) << slam.dump(1);
+
+  EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
+
+  const nlohmann::json apart =
+      runVio(dataset, separate, {"modules.slam.params.slam.max_lost_s=1.5", "modules.slam.params.slam.merge_maps=false"});
+  EXPECT_LE(slam["frames_dead_reckoned_at_output"].get<std::size_t>(), 3u);
+  // Apart, the first map's ~140 frames have no pose of their own: those up to 5 s before the second map
+  // are dead-reckoned from it, the others have none (75 and 68 of them when written).
+  const nlohmann::json& apart_slam = apart["modules"]["slam"];
+  EXPECT_GT(apart_slam["frames_without_pose"].get<std::size_t>(), 50u) << apart_slam.dump(1);
+  EXPECT_GT(apart_slam["frames_dead_reckoned_at_output"].get<std::size_t>(), 50u) << apart_slam.dump(1);
+}
+
 TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
   const std::string dir = test::scratchDir();
   const std::string dataset = renderSequence(dir, 10.0, 16.0);

@@ -44,6 +44,8 @@ struct Fakes {
       std::vector<StampedPose> poses = readTum(dataset_dir + "/groundtruth.tum");
       for (StampedPose& pose : poses) pose.pose.translation().x() += offset_m;
       writeTum(run_dir + "/trajectory.tum", poses);
+      nlohmann::json slam{{"time_to_metric_scale_s", 2.5 + offset_m}, {"map_resets", 1}, {"maps_merged", 1}};
+      writeJsonFile(run_dir + "/run.json", nlohmann::json{{"modules", {{"slam", slam}}}});
     };
   }
 };
@@ -103,6 +105,9 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   EXPECT_EQ(tables["means"][0]["runs"], 4);
   EXPECT_NEAR(tables["means"][1]["APE 2D [m]"].get<double>(), 0.5, 1e-9);
   EXPECT_TRUE(tables["means"][0]["wall det. F1"].is_null());  // no walls_gt.json in these datasets
+  // The SLAM's figures come from each run's run.json.
+  EXPECT_NEAR(tables["means"][1]["metric scale [s]"].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(tables["means"][1]["maps merged"].get<double>(), 1.0, 1e-9);
   const std::string markdown = batchTablesMarkdown(tables);
   EXPECT_NE(markdown.find("| short | offset_50.yaml | 2 |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| offset_50.yaml | 4 |"), std::string::npos) << markdown;

@@ -49,5 +49,25 @@ TEST(InertialMapMerge, SamplesMustCoverTheLostInterval) {
   EXPECT_LT((same.p_world - test::navStateAt(2.0).p_world).norm(), 1e-12);
 }
 
+TEST(InertialMapMerge, MovesTheWholeMapRigidly) {
+  Map map;
+  KeyFrame kf;
+  kf.T_world_imu = SE3(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix(), Eigen::Vector3d(1, 2, 0.5));
+  kf.velocity = Eigen::Vector3d(1, 0, 0);
+  kf.plan_prior = KeyFrame::PlanPrior{kf.T_world_imu, {Eigen::Vector3d::UnitX()}};
+  const KeyFrameId id = map.addKeyFrame(kf);
+  const Pose4Dof move{M_PI / 2, Eigen::Vector3d(10, 0, 1)};
+  moveMapRigidly(map, move);
+  const KeyFrame& moved = map.keyFrame(id);
+  EXPECT_LT((moved.T_world_imu.translation() - Eigen::Vector3d(8, 1, 1.5)).norm(), 1e-12);
+  EXPECT_LT((moved.velocity - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+  EXPECT_LT((moved.plan_prior->normals[0] - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+  EXPECT_LT((moved.plan_prior->target.translation() - moved.T_world_imu.translation()).norm(), 1e-12);
+  // Roll and pitch stay: the rotation only gains the yaw.
+  EXPECT_NEAR(wrapAngle(yawOf(moved.T_world_imu.rotation()) - yawOf(kf.T_world_imu.rotation()) - M_PI / 2), 0.0, 1e-9);
+  EXPECT_NEAR((moved.T_world_imu.rotation() * Eigen::Vector3d::UnitZ()).z(),
+              (kf.T_world_imu.rotation() * Eigen::Vector3d::UnitZ()).z(), 1e-12);
+}
+
 }  // namespace
 }  // namespace mvp

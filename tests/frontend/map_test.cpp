@@ -164,5 +164,41 @@ TEST(Atlas, NewMapsBecomeActiveAndIdsStayUniqueAcrossMaps) {
   EXPECT_THROW(atlas.map(99), Error);
 }
 
+TEST(Atlas, AMergedMapMovesIntoTheOtherWithItsIdsAndIsErased) {
+  const Rig rig = twoCameraRig();
+  Atlas atlas;
+  Map& old = atlas.createMap();
+  const KeyFrameId a = old.addKeyFrame(keyFrameAt(0, 3));
+  const MapPointId p = old.addMapPoint(Eigen::Vector3d(0, 0, 4), {a, 0, 0}, rig);
+  Map& fresh = atlas.createMap();
+  const KeyFrameId b = fresh.addKeyFrame(keyFrameAt(5, 3));
+  const KeyFrameId c = fresh.addKeyFrame(keyFrameAt(6, 3, b));
+  const MapPointId q = fresh.addMapPoint(Eigen::Vector3d(5, 0, 4), {b, 1, 2}, rig);
+  fresh.addObservation(q, {c, 1, 1});
+  const MapId fresh_id = fresh.id();
+  EXPECT_THROW(atlas.eraseMap(fresh_id), Error);  // the active map
+  old.absorb(fresh);
+  EXPECT_TRUE(fresh.keyFrames().empty());
+  EXPECT_TRUE(fresh.mapPoints().empty());
+  EXPECT_EQ(old.keyFrames().size(), 3u);
+  EXPECT_EQ(old.keyFrame(c).previous, b);
+  EXPECT_EQ(old.keyFrame(c).points[1][1], q);
+  EXPECT_EQ(old.mapPoint(q).observations.size(), 2u);
+  EXPECT_TRUE(old.hasMapPoint(p));
+  atlas.setActiveMap(old.id());
+  atlas.eraseMap(fresh_id);
+  EXPECT_EQ(atlas.mapIds(), (std::vector<MapId>{old.id()}));
+  // The new keyframes link to no keyframe of the old map: each segment keeps its own chain.
+  EXPECT_FALSE(old.keyFrame(b).previous.has_value());
+}
+
+TEST(Map, AbsorbRefusesAnIdItHoldsAlready) {
+  Map one(0), other(1);  // two IdSources: both hand out keyframe 0
+  one.addKeyFrame(keyFrameAt(0, 1));
+  other.addKeyFrame(keyFrameAt(1, 1));
+  EXPECT_THROW(one.absorb(other), Error);
+  EXPECT_EQ(other.keyFrames().size(), 1u);  // nothing moved
+}
+
 }  // namespace
 }  // namespace mvp

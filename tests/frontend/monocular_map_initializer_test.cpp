@@ -90,6 +90,25 @@ TEST(MonocularMapInitializer, TheGyroRotationMultipliesTheMatches) {
   EXPECT_GT(a.matches, 2 * b.matches);
 }
 
+TEST(MonocularMapInitializer, TheStrategiesAreTriedInTheirOrderAndTheOneUsedIsReported) {
+  const Scene s;
+  const Config config = Config::fromString("{strategies: [gyro_two_view, two_view]}", "test");
+  const MonocularMapInitializerParams params = MonocularMapInitializerParams::fromConfig(config.root());
+  Map map;
+  const MonocularMapInitResult r = initializeMonocularMap(map, s.a, s.b, s.rig, s.gyroRotation(), s.T_world_a, params);
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_EQ(r.strategy, TwoViewStrategy::kGyroAided);
+  EXPECT_GT(r.points, 250u);
+  const double rotation_error = so3::log(Eigen::Matrix3d(map.keyFrame(r.second).T_world_imu.rotation().transpose() *
+                                                         s.T_world_b.rotation())).norm() / kDeg;
+  EXPECT_LT(rotation_error, 0.1);
+  Map standard;
+  EXPECT_EQ(initializeMonocularMap(standard, s.a, s.b, s.rig, s.gyroRotation(), s.T_world_a, {}).strategy,
+            TwoViewStrategy::kStandard);
+  EXPECT_THROW(MonocularMapInitializerParams::fromConfig(Config::fromString("{strategies: [seeding]}", "t").root()), Error);
+  EXPECT_THROW(MonocularMapInitializerParams::fromConfig(Config::fromString("{strategies: []}", "t").root()), Error);
+}
+
 TEST(MonocularMapInitializer, APureRotationLeavesTheMapEmpty) {
   const Scene s(Eigen::Vector3d::Zero());
   Map map;

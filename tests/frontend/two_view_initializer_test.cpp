@@ -120,6 +120,28 @@ TEST(TwoViewInitializer, RefusesARotationWithoutParallaxAndTooFewCorrespondences
   EXPECT_THROW(initializeTwoView(few, c.b, {}), Error);
 }
 
+TEST(TwoViewInitializer, TheGyroAidedVariantFitsTheTranslationUnderAKnownRotation) {
+  // A turn of 35 degrees with 20 cm of translation, 30 % outliers: the gyro gives the rotation (with a
+  // 0.2 degree bias error), two-point RANSAC the direction.
+  const SE3 T_a_b(so3::exp(Eigen::Vector3d(0.02, 0.6, -0.05)), Eigen::Vector3d(0.15, 0.0, 0.12));
+  const Correspondences c = makeCorrespondences(T_a_b, 400, 0.3, 11);
+  const Eigen::Matrix3d gyro = T_a_b.rotation() * so3::exp(Eigen::Vector3d(0.0, 0.2 * kDeg, 0.0));
+  const TwoViewResult r = initializeTwoViewWithRotation(c.a, c.b, gyro, {});
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_LT(angleDeg(r.T_a_b.translation(), T_a_b.translation()), 2.0);
+  EXPECT_LT(so3::log(Eigen::Matrix3d(r.T_a_b.rotation().transpose() * T_a_b.rotation())).norm() / kDeg, 0.1);
+  int accepted_outliers = 0, outliers = 0;
+  for (std::size_t i = 0; i < c.a.size(); ++i) {
+    outliers += c.outlier[i];
+    accepted_outliers += c.outlier[i] && r.inliers[i];
+  }
+  EXPECT_LE(accepted_outliers, outliers / 20);
+  // A turn without translation has nothing to triangulate, whichever rotation is given.
+  const SE3 pure_rotation(T_a_b.rotation(), Eigen::Vector3d(1e-4, 0, 0));
+  const Correspondences still = makeCorrespondences(pure_rotation, 200, 0.0, 12);
+  EXPECT_FALSE(initializeTwoViewWithRotation(still.a, still.b, pure_rotation.rotation(), {}).success);
+}
+
 TEST(TwoViewInitializerParams, RejectsAnUnknownSolver) {
   EXPECT_THROW(TwoViewInitializerParams::fromConfig(Config::fromString("{solver: homography}", "t").root()), Error);
   const TwoViewInitializerParams p =

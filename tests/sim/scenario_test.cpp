@@ -77,6 +77,24 @@ TEST(Scenario, OutOfRangeValueIsAnError) {
   EXPECT_NE(message.find("appearance.vignetting"), std::string::npos) << message;
 }
 
+TEST(Scenario, DarkIntervalsDarkenTheirFramesOnly) {
+  const Scenario s = loadScenario(writeScenario("floorplan: plan.png\ntrajectory: {tour: {}}\n" + kRig +
+                                                "faults: {dark: [{start_s: 8, duration_s: 2}, {start_s: 20, duration_s: 1, "
+                                                "brightness: 0}]}\n"));
+  ASSERT_EQ(s.faults.dark.size(), 2u);
+  double brightness = 1.0;
+  EXPECT_FALSE(s.faults.isDark(7.99, &brightness));
+  EXPECT_TRUE(s.faults.isDark(8.0, &brightness));
+  EXPECT_DOUBLE_EQ(brightness, 0.02);
+  EXPECT_FALSE(s.faults.isDark(10.0, &brightness));
+  EXPECT_TRUE(s.faults.isDark(20.5, &brightness));
+  EXPECT_DOUBLE_EQ(brightness, 0.0);
+  const std::string message = errorOf(writeScenario("floorplan: plan.png\ntrajectory: {tour: {}}\n" + kRig +
+                                                    "faults: {dark: [{start_s: 8}]}\n"));
+  EXPECT_NE(message.find("faults.dark"), std::string::npos) << message;
+  EXPECT_NE(message.find("duration_s"), std::string::npos) << message;
+}
+
 TEST(Scenario, BuiltinNamesResolveAndUnknownNamesFail) {
   EXPECT_EQ(resolveScenarioPath("demo", kScenarioDir), kScenarioDir + "/demo.yaml");
   EXPECT_THROW(resolveScenarioPath("no_such_scenario", kScenarioDir), Error);

@@ -19,7 +19,10 @@ modules:
         extractor: {features_per_camera: 1000}
         # Ours: at 30 Hz the two-view test passes at the first frame with just enough parallax, with
         # ~60 points that tracking loses within frames; 100 waits for a map that holds.
-        initializer: {camera: 0, two_view: {min_triangulated: 100}}
+        # The paper's "full" initialization, as far as it is built: the gyro-aided two-view (rotation from
+        # the gyro, two-point RANSAC on the translation) first, the standard five-point one after (the
+        # cross-camera seeding the paper tries first is not built yet; docs/frontend.md).
+        initializer: {camera: 0, two_view: {min_triangulated: 100}, strategies: [gyro_two_view, two_view]}
   - name: trajectory
     type: trajectory_sink
     params:

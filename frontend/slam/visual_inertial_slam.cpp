@@ -740,7 +740,7 @@ void VisualInertialSlam::resetMap() {
     state.R_world_imu = last.T_world_imu.rotation();
     state.p_world = last.T_world_imu.translation();
     state.v_world = last.velocity;
-    lost_map_ = LostMap{map.id(), state, last.bias};
+    lost_map_ = LostMap{map.id(), last.id, state, last.bias};
   }
   atlas_.createMap();
   map_ready_ = false;
@@ -754,6 +754,19 @@ void VisualInertialSlam::resetMap() {
   refinements_done_ = 0;
   map_frame_held_ = false;
   ++counters_.map_resets;
+}
+
+// Without this they would keep the new map's first keyframe's position (premap frames not tracked).
+void VisualInertialSlam::deadReckonLostFrames(const LostMap& lost, double until_t) {
+  const SE3 T_imu_last = lost.last.pose().inverse();
+  const std::lock_guard lock(frames_mutex_);
+  for (FramePose& f : frames_) {
+    if (f.tracked || f.t <= lost.last.t || f.t >= until_t) continue;
+    const std::optional<NavState> state = imu_.propagate(lost.last, lost.bias, f.t, preintegration_.gravity);
+    if (!state) continue;
+    f.reference = lost.keyframe;
+    f.T_reference_imu = T_imu_last * state->pose();
+  }
 }
 
 void VisualInertialSlam::mergeIntoLostMap() {
@@ -780,6 +793,7 @@ void VisualInertialSlam::mergeIntoLostMap() {
     moveMapRigidly(map, transform);
     old.absorb(map);
     counters_.merge_gaps_s.push_back(gap);
+    deadReckonLostFrames(lost, first.t);
   }
   atlas_.setActiveMap(old.id());
   atlas_.eraseMap(new_id);

@@ -172,6 +172,13 @@ class VisualInertialSlam {
     std::size_t index;
     RigFrame frame;
   };
+  // The map given up while inertial, and its last keyframe's state, waiting for the next map to merge.
+  struct LostMap {
+    MapId map;
+    KeyFrameId keyframe;  // its last keyframe, whose state `last` is
+    NavState last;
+    ImuBias bias;
+  };
 
   RigFrame extract(double t, const std::vector<cv::Mat>& images) const;
   void initializeMap(std::size_t index, RigFrame frame);
@@ -214,6 +221,8 @@ class VisualInertialSlam {
   // Once the new map is inertial, moves it into the map given up before it (tracking's thread, with
   // local mapping idle).
   void mergeIntoLostMap();
+  // The frames of the lost interval that no map tracked, dead-reckoned from the lost map's last keyframe.
+  void deadReckonLostFrames(const LostMap& lost, double until_t);
 
   const Rig& rig_;
   VisualInertialSlamParams params_;
@@ -239,12 +248,6 @@ class VisualInertialSlam {
   std::size_t refinements_done_ = 0;
   std::shared_ptr<MapViewMessage> map_view_;
   double last_relocalization_attempt_ = -1e18;
-  // The map given up while inertial, and its last keyframe's state, waiting for the next map to merge.
-  struct LostMap {
-    MapId map;
-    NavState last;
-    ImuBias bias;
-  };
   std::optional<LostMap> lost_map_;
   // Set by local mapping when the new map becomes inertial while a lost map waits: its views are not
   // published as inertial until the merge (followers would start over on a map about to disappear).

@@ -95,6 +95,19 @@ void dropRows(const std::string& csv, double t0, double t1) {
   std::ofstream(csv) << out.str();
 }
 
+// Frames [first, last) of both cameras made black.
+void blackenFrames(const std::string& dataset, std::size_t first, std::size_t last) {
+  for (const char* camera : {"cam0", "cam1"}) {
+    std::vector<fs::path> images;
+    for (const auto& entry : fs::directory_iterator(dataset + "/" + camera + "/data")) images.push_back(entry.path());
+    std::sort(images.begin(), images.end());
+    for (std::size_t i = first; i < last && i < images.size(); ++i) {
+      const cv::Mat image = cv::imread(images[i].string(), cv::IMREAD_UNCHANGED);
+      cv::imwrite(images[i].string(), cv::Mat::zeros(image.size(), image.type()));
+    }
+  }
+}
+
 TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   const std::string run = test::scratchDir() + "/run";
   const nlohmann::json report = runVio(shortSequence(), run);
@@ -103,6 +116,11 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
   EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 0u);
   EXPECT_GT(report["keyframes"].get<std::size_t>(), 10u);
+  // vio.yaml tries the gyro-aided two-view initialization first; the metric scale comes after the 2 s
+  // at rest, the walk's first parallax and the 2 s of keyframes the IMU initialization needs.
+  EXPECT_EQ(report["initializer"], "gyro_two_view");
+  EXPECT_GT(report["time_to_metric_scale_s"].get<double>(), 2.0);
+  EXPECT_LT(report["time_to_metric_scale_s"].get<double>(), 8.0);
   const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_3d.rmse, 0.25);
@@ -159,15 +177,7 @@ TEST(VisualInertialSlam, SurvivesBlackFramesAMissingCameraAndAnImuGap) {
   const std::string dataset = copyDataset(shortSequence(), dir + "/damaged");
   // 1 s of black frames in both cameras from t = 8 s (15 frames), cam1 missing from 10 to 12 s, no IMU
   // for 0.3 s at 6 s.
-  for (const char* camera : {"cam0", "cam1"}) {
-    std::vector<fs::path> images;
-    for (const auto& entry : fs::directory_iterator(dataset + "/" + camera + "/data")) images.push_back(entry.path());
-    std::sort(images.begin(), images.end());
-    for (std::size_t i = 120; i < 135 && i < images.size(); ++i) {
-      const cv::Mat image = cv::imread(images[i].string(), cv::IMREAD_UNCHANGED);
-      cv::imwrite(images[i].string(), cv::Mat::zeros(image.size(), image.type()));
-    }
-  }
+  blackenFrames(dataset, 120, 135);
   dropRows(dataset + "/cam1/data.csv", 10.0, 12.0);
   dropRows(dataset + "/imu0/data.csv", 6.0, 6.3);
   const std::string run = dir + "/run";
@@ -182,15 +192,7 @@ TEST(VisualInertialSlam, SurvivesBlackFramesAMissingCameraAndAnImuGap) {
 TEST(VisualInertialSlam, MergesTheMapStartedAfterALossIntoTheFirstThroughTheImu) {
   const std::string dir = test::scratchDir();
   const std::string dataset = copyDataset(shortSequence(), dir + "/dark");
-  for (const char* camera : {"cam0", "cam1"}) {
-    std::vector<fs::path> images;
-    for (const auto& entry : fs::directory_iterator(dataset + "/" + camera + "/data")) images.push_back(entry.path());
-    std::sort(images.begin(), images.end());
-    for (std::size_t i = 120; i < 150 && i < images.size(); ++i) {
-      const cv::Mat image = cv::imread(images[i].string(), cv::IMREAD_UNCHANGED);
-      cv::imwrite(images[i].string(), cv::Mat::zeros(image.size(), image.type()));
-    }
-  }
+  blackenFrames(dataset, 120, 150);
   const std::string merged = dir + "/merged", separate = dir + "/separate";
   const nlohmann::json report = runVio(dataset, merged, {"modules.slam.params.slam.max_lost_s=1.5"});
   const nlohmann::json& slam = report["modules"]["slam"];
@@ -200,8 +202,11 @@ TEST(VisualInertialSlam, MergesTheMapStartedAfterALossIntoTheFirstThroughTheImu)
   EXPECT_LT(slam["merge_dead_reckoning_s"][0].get<double>(), 4.0);
   const eval::TrajectoryEvaluation e = evaluate(dataset, merged);
   EXPECT_GE(e.coverage, 0.99);
-  EXPECT_LT(e.ape_3d.rmse, 0.4) << slam.dump(1);
-  EXPECT_LT(e.ape_2d.rmse, 0.6) << slam.dump(1);
+  EXPECT_LT(e.ape_3d.rmse, 0.2) << slam.dump(1);  // 0.056 m when written
+  EXPECT_LT(e.ape_2d.rmse, 0.3) << slam.dump(1);  // 0.090 m
+  // The frames of the loss that no map tracked are dead-reckoned from the first map's last keyframe,
+  // not left at the second map's first position.
+  EXPECT_LT(e.ape_2d.max, 0.5) << slam.dump(1);  // 0.170 m
 
   EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
 

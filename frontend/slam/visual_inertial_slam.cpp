@@ -169,7 +169,13 @@ void VisualInertialSlam::mappingLoop() {
   }
 }
 
+// A merge that waits is done too: the final poses and a new loss both need the new map in the old one.
 void VisualInertialSlam::waitForMapping() {
+  drainMappingQueue();
+  if (merge_pending_) mergeIntoLostMap();
+}
+
+void VisualInertialSlam::drainMappingQueue() {
   std::unique_lock lock(queue_mutex_);
   queue_changed_.wait(lock, [&] { return queue_.empty() || stop_mapping_; });
   lock.unlock();
@@ -770,10 +776,11 @@ void VisualInertialSlam::deadReckonLostFrames(const LostMap& lost, double until_
 }
 
 void VisualInertialSlam::mergeIntoLostMap() {
-  waitForMapping();
+  drainMappingQueue();
   merge_pending_ = false;
   const LostMap lost = *std::exchange(lost_map_, std::nullopt);
   Map& map = atlas_.activeMap();
+  if (map.keyFrames().empty()) return;
   Map& old = atlas_.map(lost.map);
   const MapId new_id = map.id();
   Pose4Dof transform;

@@ -144,8 +144,8 @@ class VisualInertialSlam {
   // One rig frame at IMU-clock time t; images[c] for rig camera c (empty = camera missing this frame).
   // Call when the IMU covers t.
   void processFrame(double t, const std::vector<cv::Mat>& images);
-  // Returns once the mapping thread has mapped every keyframe given to it (at once without one); rethrows
-  // what failed in it. Call before reading the final poses or the map.
+  // Returns once the mapping thread has mapped every keyframe given to it (at once without one) and a
+  // map merge that waits is done; rethrows what failed in it. Call before reading the final poses or the map.
   void waitForMapping();
 
   // Body pose of frame `index` (in processFrame order) in the SLAM world frame (gravity-aligned once
@@ -200,6 +200,7 @@ class VisualInertialSlam {
   std::optional<SE3> framePoseUnlocked(const Map& map, std::size_t index) const;
   void mappingLoop();
   void rethrowMappingFailure();
+  void drainMappingQueue();
   std::vector<MapPointId> localPoints(const Map& map) const;
   // The points of the keyframes within `radius_m` of `position`.
   std::vector<MapPointId> pointsNear(const Map& map, const Eigen::Vector3d& position, double radius_m) const;

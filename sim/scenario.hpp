@@ -33,6 +33,9 @@ struct TourParams {
   double standing_s = 6.0;        // standing still at the start, past the 5 s anchoring time of init_pose.tum
   double head_turn_deg = 25.0;    // amplitude of looking around while walking
   double turn_in_place_every_s = 25.0;
+  // Turned in place at the start, at the in-place rate, while standing (the start that gives the
+  // initialization no parallax but the lever arm's); 0: the start is at rest.
+  double start_turn_deg = 0.0;
   int waypoints = 8;              // random room/corridor points visited
   double camera_height_m = 1.25;
   double camera_pitch_deg = 20.0; // cam0 optical axis above the horizon (the Hilti runs: ~20 deg)

@@ -188,7 +188,7 @@ std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& p
   double extra_yaw = 0;  // turned around: pi
   double t = 0;
   double next_turn = params.turn_in_place_every_s > 0 ? params.turn_in_place_every_s : 1e18;
-  double turn_left = 0;  // remaining in-place rotation, radians
+  double turn_left = params.start_turn_deg * M_PI / 180.0;  // remaining in-place rotation, radians
   double reverse_until_s = -1;
   double next_reversal = 12.0 + 10.0 * uniform(rng);
   double gait_phase = 0;

@@ -1,5 +1,8 @@
 #include "frontend/initialization/monocular_map_initializer.hpp"
 
+#include <algorithm>
+#include <numbers>
+
 #include "core/error.hpp"
 
 namespace mvp {
@@ -48,6 +51,15 @@ MonocularMapInitResult initializeMonocularMap(Map& map, const RigFrame& a, const
   for (const BearingMatch& m : matches) {
     fa.push_back(a.cameras[c].bearings[static_cast<std::size_t>(m.a)]);
     fb.push_back(b.cameras[c].bearings[static_cast<std::size_t>(m.b)]);
+  }
+  std::vector<double> parallaxes;
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    const Eigen::Vector3d turned = R_b_a * fa[i];
+    parallaxes.push_back(std::atan2(turned.cross(fb[i]).norm(), turned.dot(fb[i])) * 180.0 / std::numbers::pi);
+  }
+  if (!parallaxes.empty()) {
+    std::nth_element(parallaxes.begin(), parallaxes.begin() + static_cast<std::ptrdiff_t>(parallaxes.size() / 2), parallaxes.end());
+    result.parallax_after_gyro_deg = parallaxes[parallaxes.size() / 2];
   }
   TwoViewResult two_view;
   for (const TwoViewStrategy strategy : params.strategies) {

@@ -45,6 +45,10 @@ struct MonocularMapInitResult {
   std::size_t matches = 0;
   std::size_t points = 0;
   TwoViewStrategy strategy = TwoViewStrategy::kStandard;  // the one that succeeded
+  // The matches' median angle between view b's bearing and view a's turned by the gyro: what is left of
+  // their motion once the rotation is taken out (logged; on a turn on the spot it was 0.5 deg, as on
+  // some good starts, so it cannot tell the two apart).
+  double parallax_after_gyro_deg = 0.0;
 };
 
 // `dR_imu` is the gyro's rotation from a to b (R_world_imu_a^T R_world_imu_b, e.g. the preintegrated

@@ -223,8 +223,8 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
     keep(std::move(frame), index);
     return;
   }
-  spdlog::debug("map initialized at t={:.2f} s by {}: {} points from {} matches", frame.t, strategyName(result.strategy),
-                result.points, result.matches);
+  spdlog::debug("map initialized at t={:.2f} s by {}: {} points from {} matches, {:.2f} deg parallax after the gyro",
+                frame.t, strategyName(result.strategy), result.points, result.matches, result.parallax_after_gyro_deg);
   if (counters_.initializer.empty()) counters_.initializer = strategyName(result.strategy);
   map_ready_ = true;
   setFrame(init_reference_->index, {a.t, result.first, SE3(), true});

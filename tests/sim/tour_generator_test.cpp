@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/tum.hpp"
@@ -64,6 +67,25 @@ TEST(TourGenerator, StaysInsideABuildingWhoseFacadeHasOpenWindows) {
     EXPECT_GT(p.y(), 3.0);
     EXPECT_LT(p.y(), 15.0);
   }
+}
+
+TEST(TourGenerator, AStartTurnRotatesInPlaceWhileStanding) {
+  const FloorPlan plan = openFacadeBuilding();
+  TourParams params;
+  params.waypoints = 6;
+  params.start_turn_deg = 360.0;
+  const std::vector<StampedPose> tour = generateTour(plan, params, 3, 0.0, 20.0, 0.0);
+  const auto at = [&](double t) {
+    return *std::min_element(tour.begin(), tour.end(), [&](const StampedPose& a, const StampedPose& b) {
+      return std::abs(a.t - t) < std::abs(b.t - t);
+    });
+  };
+  // 0.9 rad/s: half a turn after 3.5 s, standing on the spot (gait bob and sway only while walking).
+  const Eigen::Matrix3d R0 = at(0.0).pose.rotation(), R_half = at(M_PI / 0.9).pose.rotation();
+  EXPECT_LT((R0.col(2) + R_half.col(2)).head<2>().norm(), 0.1);
+  EXPECT_LT((at(0.0).pose.translation() - at(5.0).pose.translation()).norm(), 1e-9);
+  // After the full turn the tour walks on.
+  EXPECT_GT((at(0.0).pose.translation() - at(16.0).pose.translation()).norm(), 1.0);
 }
 
 }  // namespace

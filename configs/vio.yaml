@@ -24,7 +24,7 @@ modules:
         # orders them: on a start turning in place that one read the turn as a translation and built a
         # wrong map (APE 3D 11.8 m; configs/ablations/gyro_then_standard.yaml,
         # benchmarks/results/robustness.md). The cross-camera seeding is not built yet.
-        initializer: {camera: 0, two_view: {min_triangulated: 100}, strategies: [gyro_two_view]}
+        initializer: {camera: 0, two_view: {min_triangulated: 100}, strategies: [cross_camera_seed, gyro_two_view]}
   - name: trajectory
     type: trajectory_sink
     params:

@@ -60,7 +60,8 @@ nlohmann::json slamFigures(const fs::path& run_json) {
   const nlohmann::json run = readJsonFile(run_json.string());
   const nlohmann::json::json_pointer slam("/modules/slam");
   if (!run.contains(slam)) return figures;
-  for (const char* key : {"time_to_metric_scale_s", "initializer", "map_resets", "maps_merged", "inertial_initialized"}) {
+  for (const char* key : {"time_to_metric_scale_s", "time_to_imu_observed_scale_s", "initializer", "map_resets",
+                          "maps_merged", "inertial_initialized"}) {
     figures[key] = run.at(slam).value(key, nlohmann::json(nullptr));
   }
   return figures;
@@ -75,6 +76,8 @@ void runJob(BatchResult& result, const RenderDataset& render, const RunConfig& r
     const nlohmann::json recorded = report.value("job", nlohmann::json::object());
     if (recorded.value("dataset", std::string()) == datasetKey(result.job) &&
         recorded.value("run_fingerprint", std::string()) == result.job.run_fingerprint) {
+      // Derived from run.json, so read again: a newer tool may report more of it.
+      report["slam"] = slamFigures(fs::path(result.run_dir) / "run.json");
       result.report = std::move(report);
       result.reused = true;
       return;

@@ -31,6 +31,7 @@ const std::vector<BatchMetric>& batchMetrics() {
       {"wall det. F1", "/wall_detection/f1"},
       {"wall match F1", "/wall_matching/f1"},
       {"metric scale [s]", "/slam/time_to_metric_scale_s"},
+      {"IMU scale [s]", "/slam/time_to_imu_observed_scale_s"},
       {"map resets", "/slam/map_resets"},
       {"maps merged", "/slam/maps_merged"},
   };

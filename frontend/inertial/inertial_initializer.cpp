@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "backend/factor_graph.hpp"
 #include "backend/optimizer.hpp"
@@ -9,6 +10,7 @@
 #include "factors/bias_prior_factor.hpp"
 #include "factors/imu_gravity_scale_factor.hpp"
 #include "factors/pose_prior_factor.hpp"
+#include "factors/scale_prior_factor.hpp"
 
 namespace mvp {
 namespace {
@@ -22,11 +24,18 @@ struct LinearGuess {
 // Per keyframe pair, with the bias at its prior, the preintegration equations are linear in
 // (v_i, v_j, gravity vector, scale):
 //   R_i^T (s (p_j - p_i) - v_i dt - g dt^2 / 2) = dp,   R_i^T (v_j - v_i - g dt) = dv.
+// With a scale prior one more row, s = 1 (unit weight: metres against metres), keeps the system
+// determined at rest.
 LinearGuess linearGuess(const InertialInitInput& input) {
   const int n = static_cast<int>(input.visual_poses.size());
   const int unknowns = 3 * n + 4;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6 * (n - 1), unknowns);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(6 * (n - 1));
+  const int rows = 6 * (n - 1) + (input.log_scale_prior_sigma > 0.0 ? 1 : 0);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, unknowns);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows);
+  if (input.log_scale_prior_sigma > 0.0) {
+    A(rows - 1, 3 * n + 3) = 1.0;
+    b[rows - 1] = 1.0;
+  }
   for (int k = 0; k + 1 < n; ++k) {
     const PreintegratedImu& pre = input.preintegrations[static_cast<std::size_t>(k)]->result();
     const Eigen::Matrix3d Rt = input.visual_poses[static_cast<std::size_t>(k)].rotation().transpose();
@@ -103,6 +112,8 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
                                          input.preintegrations[k], params.gravity_magnitude);
   }
   graph.emplace<BiasPriorFactor>(B(0), input.bias_prior, params.sigma_gyro_bias, params.sigma_accel_bias);
+  const bool scale_known = input.log_scale_prior_sigma > 0.0;
+  if (scale_known) graph.emplace<ScalePriorFactor>(S(0), 1.0, input.log_scale_prior_sigma);
 
   OptimizerOptions options;
   options.linear_solver = ceres::DENSE_QR;  // a few dozen variables, all coupled through G and S
@@ -125,7 +136,16 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
     result.failure = "the scale is not observable (rank-deficient problem)";
     return result;
   }
-  if (result.log_scale_sigma > params.max_log_scale_sigma) {
+  result.imu_log_scale_sigma = result.log_scale_sigma;
+  if (scale_known) {
+    // 1/sigma_post^2 = 1/sigma_imu^2 + 1/sigma_prior^2.
+    const double imu_information = 1.0 / (result.log_scale_sigma * result.log_scale_sigma) -
+                                   1.0 / (input.log_scale_prior_sigma * input.log_scale_prior_sigma);
+    result.imu_log_scale_sigma = imu_information > 0.0 ? 1.0 / std::sqrt(imu_information)
+                                                       : std::numeric_limits<double>::infinity();
+  }
+  result.scale_observed = result.imu_log_scale_sigma <= params.max_log_scale_sigma;
+  if (!scale_known && !result.scale_observed) {
     result.failure = "the scale is not observable enough: sigma(log s) = " + std::to_string(result.log_scale_sigma);
   } else if (!(result.scale > params.min_scale && result.scale < params.max_scale)) {
     result.failure = "implausible scale " + std::to_string(result.scale);

@@ -8,7 +8,8 @@
 // preintegration equations with the bias at its prior, as VINS-Mono's alignment does), then optimizes
 // imu_gravity_scale factors with a bias_prior. The result is rejected when the scale is not observable
 // (its marginal standard deviation, in log scale, above a bound: too little acceleration), the solver
-// fails, or the scale or the bias leave their plausible ranges.
+// fails, or the scale or the bias leave their plausible ranges. A map that knows its scale (a prior
+// given in the input) is not rejected for an unobservable scale.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -46,6 +47,10 @@ struct InertialInitInput {
   // preintegrations[k]: the IMU between keyframes k and k+1 (visual_poses.size() - 1 of them).
   std::vector<std::shared_ptr<const ImuPreintegrator>> preintegrations;
   ImuBias bias_prior;
+  // > 0: the visual map is metric already to this log-scale standard deviation (cross-camera seeding), so
+  // the scale gets a prior at 1 and is no reason to reject the window: at rest or turning in place the
+  // IMU cannot observe it, but gravity and the biases are still estimated.
+  double log_scale_prior_sigma = 0.0;
 };
 
 struct InertialInitResult {
@@ -53,6 +58,10 @@ struct InertialInitResult {
   std::string failure;            // why not, when !success
   double scale = 1.0;             // metric = scale x visual
   double log_scale_sigma = 0.0;   // marginal standard deviation of log(scale)
+  // What the IMU alone says of the scale, the prior taken out (Gaussian approximation); equal to
+  // log_scale_sigma without a prior. Observed: at most max_log_scale_sigma.
+  double imu_log_scale_sigma = 0.0;
+  bool scale_observed = false;
   Eigen::Vector3d gravity_visual = Eigen::Vector3d(0, 0, -1);  // unit gravity direction, visual frame
   Eigen::Matrix3d R_world_visual = Eigen::Matrix3d::Identity();  // to a z-up, gravity-aligned frame (no yaw change)
   std::vector<Eigen::Vector3d> velocities_visual;  // metric, visual frame's axes

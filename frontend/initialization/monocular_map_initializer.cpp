@@ -14,16 +14,22 @@ MonocularMapInitializerParams MonocularMapInitializerParams::fromConfig(const Co
   p.two_view = TwoViewInitializerParams::fromConfig(node.child("two_view", true));
   if (node.has("strategies")) {
     p.strategies.clear();
-    for (const std::string& name : node.get<std::vector<std::string>>("strategies")) {
-      if (name == "two_view") {
+    const std::vector<std::string> names = node.get<std::vector<std::string>>("strategies");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string& name = names[i];
+      if (name == "cross_camera_seed") {
+        // One frame suffices for it, two for the others: it can only come first.
+        if (i != 0) node.fail("strategies", "cross_camera_seed works on one frame and must come first");
+        p.seed_across_cameras = true;
+      } else if (name == "two_view") {
         p.strategies.push_back(TwoViewStrategy::kStandard);
       } else if (name == "gyro_two_view") {
         p.strategies.push_back(TwoViewStrategy::kGyroAided);
       } else {
-        node.fail("strategies", "expected two_view or gyro_two_view, got '" + name + "'");
+        node.fail("strategies", "expected cross_camera_seed, two_view or gyro_two_view, got '" + name + "'");
       }
     }
-    if (p.strategies.empty()) node.fail("strategies", "needs at least one strategy");
+    if (p.strategies.empty()) node.fail("strategies", "needs at least one two-view strategy (two_view or gyro_two_view)");
   }
   return p;
 }

@@ -27,8 +27,12 @@ struct MonocularMapInitializerParams {
   TwoViewInitializerParams two_view;
   // Tried in this order on each frame pair; the first that succeeds builds the map.
   std::vector<TwoViewStrategy> strategies{TwoViewStrategy::kStandard};
+  // `cross_camera_seed` first in the YAML list: every frame is tried alone first, by the cross-camera
+  // metric seeding (cross_camera_seeding.hpp; the SLAM runs it), before the pair strategies.
+  bool seed_across_cameras = false;
 
-  // Keys: camera, matcher {..}, two_view {..}, strategies [two_view | gyro_two_view, ...]; all optional.
+  // Keys: camera, matcher {..}, two_view {..}, strategies [cross_camera_seed, two_view | gyro_two_view,
+  // ...]; all optional (the SLAM reads `seeding {..}` beside them).
   static MonocularMapInitializerParams fromConfig(const ConfigNode& node);
 };
 

@@ -23,6 +23,15 @@ namespace {
 // covisibility-graph edge threshold).
 constexpr int kCovisibilityMinShared = 15;
 
+NavState navState(const KeyFrame& keyframe) {
+  NavState state;
+  state.t = keyframe.t;
+  state.R_world_imu = keyframe.T_world_imu.rotation();
+  state.p_world = keyframe.T_world_imu.translation();
+  state.v_world = keyframe.velocity;
+  return state;
+}
+
 cv::Mat grayscale(const cv::Mat& image) {
   if (image.channels() == 1) return image;
   cv::Mat gray;
@@ -101,7 +110,7 @@ void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& imag
   counters_.extraction_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!map_ready_) {
     const auto tracking = std::chrono::steady_clock::now();
-    initializeMap(index, std::move(frame));
+    initializeMap(index, std::move(frame), images);
     counters_.tracking_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tracking).count();
   } else {
     trackAndMap(index, frame);
@@ -191,7 +200,8 @@ void VisualInertialSlam::rethrowMappingFailure() {
   if (failure) std::rethrow_exception(failure);
 }
 
-void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
+// Seeding first when configured (one frame suffices), then the pair strategies against a reference.
+void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame, const std::vector<cv::Mat>& images) {
   const auto keep = [&](RigFrame f, std::size_t i) {
     if (premap_.size() >= static_cast<std::size_t>(params_.max_premap_frames)) premap_.erase(premap_.begin());
     premap_.push_back({i, std::move(f)});
@@ -201,6 +211,8 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
     return f.cameras[static_cast<std::size_t>(params_.initializer.camera)].size() >=
            static_cast<std::size_t>(params_.initializer.two_view.min_triangulated);
   };
+  const bool seed = params_.initializer.seed_across_cameras && (params_.seeding.after_loss || counters_.map_resets == 0);
+  if (seed && usable(frame) && seedMap(index, frame, images)) return;
   if (!init_reference_ || frame.t - init_reference_->frame.t > params_.init_window_s || !usable(init_reference_->frame)) {
     init_reference_ = PendingFrame{index, frame};
     keep(std::move(frame), index);
@@ -209,14 +221,11 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
   const RigFrame& a = init_reference_->frame;
   const ImuBias no_bias;
   const Eigen::Matrix3d dR = imu_.preintegrate(a.t, frame.t, no_bias, preintegration_)->result().dR;
-  Eigen::Vector3d accel, gyro;
-  const Eigen::Matrix3d R_world_imu =
-      imu_.mean(a.t - 0.05, a.t + 0.05, &accel, &gyro) ? gravityAlignedRotation(accel) : Eigen::Matrix3d::Identity();
   Map& map = atlas_.activeMap();
   MonocularMapInitResult result;
   {
     const std::unique_lock lock(map.mutex());
-    result = initializeMonocularMap(map, a, frame, rig_, dR, SE3(R_world_imu, Eigen::Vector3d::Zero()), params_.initializer);
+    result = initializeMonocularMap(map, a, frame, rig_, dR, levelledPose(a.t), params_.initializer);
     if (result.success) map.keyFrame(result.second).preintegration = imu_.preintegrate(a.t, frame.t, no_bias, preintegration_);
   }
   if (!result.success) {
@@ -226,18 +235,59 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame) {
   spdlog::debug("map initialized at t={:.2f} s by {}: {} points from {} matches, {:.2f} deg parallax after the gyro",
                 frame.t, strategyName(result.strategy), result.points, result.matches, result.parallax_after_gyro_deg);
   if (counters_.initializer.empty()) counters_.initializer = strategyName(result.strategy);
-  map_ready_ = true;
-  setFrame(init_reference_->index, {a.t, result.first, SE3(), true});
-  setFrame(index, {frame.t, result.second, SE3(), true});
-  last_keyframe_ = result.second;
-  last_keyframe_tracked_ = result.points;
-  counters_.keyframes += 2;
-  const KeyFrame& first = map.keyFrame(result.first);
-  const KeyFrame& second = map.keyFrame(result.second);
-  before_last_tracked_ = std::make_pair(first.t, first.T_world_imu);
-  last_tracked_ = std::make_pair(second.t, second.T_world_imu);
-  std::erase_if(premap_, [&](const PendingFrame& p) { return p.index == init_reference_->index; });
+  const std::size_t reference_index = init_reference_->index;
+  std::erase_if(premap_, [&](const PendingFrame& p) { return p.index == reference_index; });
   init_reference_.reset();
+  startMapAt(reference_index, a.t, result.first, index, frame.t, result.second, result.points);
+}
+
+bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const std::vector<cv::Mat>& images) {
+  ++counters_.seeding_attempts;
+  std::vector<cv::Mat> grey;
+  for (const cv::Mat& image : images) grey.push_back(image.empty() ? image : grayscale(image));
+  Map& map = atlas_.activeMap();
+  SeededMapResult result;
+  {
+    const std::unique_lock lock(map.mutex());
+    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding);
+  }
+  if (!result.success) {
+    spdlog::trace("no seeding at t={:.2f} s: {}", frame.t, result.failure);
+    return false;
+  }
+  spdlog::debug("map seeded at t={:.2f} s: {} cross-camera matches of {} band features, median range {:.2f} m, {} points",
+                frame.t, result.matches, result.band_features, result.median_range_m, result.points);
+  if (counters_.initializer.empty()) counters_.initializer = "cross_camera_seed";
+  ++counters_.seeded_maps;
+  counters_.seed_matches = result.matches;
+  counters_.seed_band_features = result.band_features;
+  counters_.seed_median_range_m = result.median_range_m;
+  scale_from_seed_ = true;
+  seed_unmeasured_ = result.unmeasured;
+  init_reference_.reset();
+  startMapAt(index, frame.t, result.keyframe, index, frame.t, result.keyframe, result.points);
+  return true;
+}
+
+SE3 VisualInertialSlam::levelledPose(double t) const {
+  Eigen::Vector3d accel, gyro;
+  return SE3(imu_.mean(t - 0.05, t + 0.05, &accel, &gyro) ? gravityAlignedRotation(accel) : Eigen::Matrix3d::Identity(),
+             Eigen::Vector3d::Zero());
+}
+
+// The map's first keyframe `first` (of frame first_index) and its latest `last` (of the current frame):
+// both frames get their poses, the motion model starts from them, the frames before are tracked.
+void VisualInertialSlam::startMapAt(std::size_t first_index, double first_t, KeyFrameId first, std::size_t last_index,
+                                    double last_t, KeyFrameId last, std::size_t points) {
+  Map& map = atlas_.activeMap();
+  map_ready_ = true;
+  setFrame(first_index, {first_t, first, SE3(), true});
+  setFrame(last_index, {last_t, last, SE3(), true});
+  last_keyframe_ = last;
+  last_keyframe_tracked_ = points;
+  counters_.keyframes += first == last ? 1 : 2;
+  before_last_tracked_ = std::make_pair(first_t, map.keyFrame(first).T_world_imu);
+  last_tracked_ = std::make_pair(last_t, map.keyFrame(last).T_world_imu);
   trackPremapFrames(map);
 }
 
@@ -274,11 +324,7 @@ VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
   if (inertial_initialized_) {
     const KeyFrame& kf = map.keyFrame(*last_keyframe_);
     if (t > kf.t && imu_.covers(kf.t, t)) {
-      NavState state;
-      state.t = kf.t;
-      state.R_world_imu = kf.T_world_imu.rotation();
-      state.p_world = kf.T_world_imu.translation();
-      state.v_world = kf.velocity;
+      const NavState state = navState(kf);
       const auto preintegrated = imu_.preintegrate(kf.t, t, kf.bias, preintegration_);
       const SE3 pose = preintegrated->predict(state, kf.bias).pose();
       // The preintegration's own noise plus what it does not hold: the keyframe's pose and velocity.
@@ -424,11 +470,16 @@ VisualInertialSlam::TrackOutcome VisualInertialSlam::track(std::size_t index, co
   return {keyframe, true, false};
 }
 
+// A map about to be merged into a lost one is not announced as inertial: followers would start over on it.
+bool VisualInertialSlam::viewsInertial() const {
+  return inertial_initialized_ && !merge_pending_ && !(lost_map_ && scale_from_seed_);
+}
+
 void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
   auto view = std::make_shared<MapViewMessage>();
   view->t = frame.t;
   view->map = map.id();
-  view->inertial = inertial_initialized_ && !merge_pending_;
+  view->inertial = viewsInertial();
   view->T_world_imu = tracked.T_world_imu;
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
@@ -448,7 +499,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   if (!map_view_ || map_view_->map != atlas_.activeMap().id()) return;
   if (!map.hasKeyFrame(keyframe)) return;
   map_view_->keyframe = keyframe;
-  map_view_->inertial = inertial_initialized_ && !merge_pending_;
+  map_view_->inertial = viewsInertial();
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
@@ -504,11 +555,7 @@ KeyFrameId VisualInertialSlam::insertKeyFrame(Map& map, const RigFrame& frame, c
   kf.cameras = frame.cameras;
   kf.previous = last.id;
   kf.preintegration = imu_.preintegrate(last.t, frame.t, last.bias, preintegration_);
-  NavState state;
-  state.R_world_imu = last.T_world_imu.rotation();
-  state.p_world = last.T_world_imu.translation();
-  state.v_world = last.velocity;
-  kf.velocity = inertial_initialized_ ? kf.preintegration->predict(state, last.bias).v_world
+  kf.velocity = inertial_initialized_ ? kf.preintegration->predict(navState(last), last.bias).v_world
                                       : Eigen::Vector3d((tracked.T_world_imu.translation() - last.T_world_imu.translation()) /
                                                         (frame.t - last.t));
   const KeyFrameId id = map.addKeyFrame(std::move(kf));
@@ -590,6 +637,8 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
   const std::unique_lock lock(map.mutex());
   if (!inertial_initialized_) {
     tryInertialInitialization(map);
+  } else if (scale_from_seed_) {
+    checkSeededScale(map, keyframe);
   } else if (refinements_done_ < params_.inertial_refine_after_s.size() &&
              map.keyFrame(keyframe).t - inertial_init_time_ >= params_.inertial_refine_after_s[refinements_done_]) {
     refineInertial(map);
@@ -644,10 +693,13 @@ std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, KeyFra
 
 void VisualInertialSlam::tryInertialInitialization(Map& map) {
   const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
-  if (chain.size() < static_cast<std::size_t>(params_.inertial_init_min_keyframes)) return;
+  const int min_keyframes = scale_from_seed_ ? params_.seeded_inertial_init_min_keyframes : params_.inertial_init_min_keyframes;
+  if (chain.size() < static_cast<std::size_t>(min_keyframes)) return;
   if (map.keyFrame(chain.back()).t - map.keyFrame(chain.front()).t < params_.inertial_init_after_s) return;
   ++counters_.inertial_init_attempts;
-  const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
+  InertialInitInput input = inertialInput(map, chain);
+  if (scale_from_seed_) input.log_scale_prior_sigma = params_.seeding.seed_log_scale_sigma;
+  const InertialInitResult result = initializeInertial(input, params_.inertial);
   if (!result.success) {
     counters_.inertial_failure = result.failure;
     return;
@@ -657,10 +709,70 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   inertial_init_time_ = map.keyFrame(chain.back()).t;
   if (!metric_scale_t_) metric_scale_t_ = inertial_init_time_.load();
   counters_.inertial_scale = result.scale;
-  spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f}, |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
-                inertial_init_time_, result.scale, result.bias.gyro.norm(), result.bias.accel.norm());
+  if (result.scale_observed) {
+    if (!observed_scale_t_) observed_scale_t_ = inertial_init_time_.load();
+    if (scale_from_seed_) {
+      counters_.seed_scale_correction = result.scale;
+      dropUnmeasuredSeedPoints(map);
+    }
+    scale_from_seed_ = false;
+  }
+  spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f} (IMU sigma(log s) {:.3f}), |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
+                inertial_init_time_, result.scale, result.imu_log_scale_sigma, result.bias.gyro.norm(), result.bias.accel.norm());
   fullInertialBundleAdjustment(map);
-  if (lost_map_) merge_pending_ = true;
+  // A seeded map is merged once its scale is the IMU's: the merged map is no longer rescaled.
+  if (lost_map_ && !scale_from_seed_) merge_pending_ = true;
+}
+
+// The points the seed put at its median range: they held the rotation at rest; in motion their
+// guessed depths pull the poses, so they go once the IMU measures the scale (the walk has given its own
+// points by then).
+void VisualInertialSlam::dropUnmeasuredSeedPoints(Map& map) {
+  std::size_t dropped = 0;
+  for (const MapPointId id : seed_unmeasured_) {
+    if (!map.hasMapPoint(id)) continue;
+    map.eraseMapPoint(id);
+    ++dropped;
+  }
+  seed_unmeasured_.clear();
+  counters_.seed_points_dropped += dropped;
+  spdlog::debug("{} seeded points without a measured range dropped", dropped);
+}
+
+bool VisualInertialSlam::rescaleByImu(Map& map, const std::vector<KeyFrameId>& chain) {
+  const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
+  const double t = map.keyFrame(chain.back()).t;
+  if (!result.success) {
+    spdlog::debug("the IMU keeps the scale at t={:.2f} s: {}", t, result.failure);
+    return false;
+  }
+  // A map held in the plan's or a merged map's frame keeps its scale; the measurement still tells that
+  // the IMU has seen enough motion to stop trusting the seed.
+  if (rescaleAllowed(map)) {
+    applyInertialAlignment(map, chain, result);
+    counters_.refined_scales.push_back(result.scale);
+    spdlog::debug("IMU rescaling at t={:.2f} s: scale x{:.4f}", t, result.scale);
+  }
+  if (!observed_scale_t_) observed_scale_t_ = t;
+  if (scale_from_seed_) {
+    counters_.seed_scale_correction = result.scale;
+    if (lost_map_) merge_pending_ = true;
+    dropUnmeasuredSeedPoints(map);
+    // The refinements (ORB-SLAM3's VIBA 1 and 2) count from here, as from a monocular map's
+    // initialization: the window at rest said little about the accelerometer bias.
+    inertial_init_time_ = t;
+  }
+  scale_from_seed_ = false;
+  return true;
+}
+
+// The seeded scale holds until the IMU sees enough acceleration to measure it; the first measurement
+// replaces it (the seed's depths came from a centimetre baseline).
+void VisualInertialSlam::checkSeededScale(Map& map, KeyFrameId keyframe) {
+  const double t = map.keyFrame(keyframe).t;
+  if (t - last_scale_check_t_ < params_.seeded_scale_check_interval_s) return;
+  last_scale_check_t_ = t;
+  if (rescaleByImu(map, keyFrameChain(map, keyframe, map.keyFrames().size()))) fullInertialBundleAdjustment(map);
 }
 
 // Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
@@ -708,19 +820,14 @@ InertialInitInput VisualInertialSlam::inertialInput(const Map& map, const std::v
 // (its keyframes carry plan priors), so only the full BA runs then.
 void VisualInertialSlam::refineInertial(Map& map) {
   const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
+  if (params_.refine_scale && chain.size() >= 3) rescaleByImu(map, chain);
+  fullInertialBundleAdjustment(map);
+}
+
+bool VisualInertialSlam::rescaleAllowed(const Map& map) const {
   const bool on_plan = std::any_of(map.keyFrames().begin(), map.keyFrames().end(),
                                    [](const auto& entry) { return entry.second.plan_prior.has_value(); });
-  if (params_.refine_scale && !on_plan && !map_frame_held_ && chain.size() >= 3) {
-    const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
-    if (result.success) {
-      applyInertialAlignment(map, chain, result);
-      counters_.refined_scales.push_back(result.scale);
-      spdlog::debug("IMU refinement at t={:.2f} s: scale x{:.4f}", map.keyFrame(chain.back()).t, result.scale);
-    } else {
-      spdlog::debug("IMU refinement kept the scale: {}", result.failure);
-    }
-  }
-  fullInertialBundleAdjustment(map);
+  return !on_plan && !map_frame_held_;
 }
 
 void VisualInertialSlam::fullInertialBundleAdjustment(Map& map) {
@@ -741,12 +848,7 @@ void VisualInertialSlam::resetMap() {
     const Map& map = atlas_.activeMap();
     const std::shared_lock lock(map.mutex());
     const KeyFrame& last = map.keyFrame(*last_keyframe_);
-    NavState state;
-    state.t = last.t;
-    state.R_world_imu = last.T_world_imu.rotation();
-    state.p_world = last.T_world_imu.translation();
-    state.v_world = last.velocity;
-    lost_map_ = LostMap{map.id(), last.id, state, last.bias};
+    lost_map_ = LostMap{map.id(), last.id, navState(last), last.bias};
   }
   atlas_.createMap();
   map_ready_ = false;
@@ -759,6 +861,9 @@ void VisualInertialSlam::resetMap() {
   inertial_initialized_ = false;
   refinements_done_ = 0;
   map_frame_held_ = false;
+  scale_from_seed_ = false;
+  seed_unmeasured_.clear();
+  last_scale_check_t_ = -1e18;
   ++counters_.map_resets;
 }
 
@@ -843,12 +948,7 @@ std::optional<SE3> VisualInertialSlam::propagatedPose(double t) const {
     if (!nearest || std::abs(kf.t - t) < std::abs(nearest->t - t)) nearest = &kf;
   }
   if (!nearest || std::abs(nearest->t - t) > params_.max_dead_reckoning_s) return std::nullopt;
-  NavState state;
-  state.t = nearest->t;
-  state.R_world_imu = nearest->T_world_imu.rotation();
-  state.p_world = nearest->T_world_imu.translation();
-  state.v_world = nearest->velocity;
-  const std::optional<NavState> propagated = imu_.propagate(state, nearest->bias, t, preintegration_.gravity);
+  const std::optional<NavState> propagated = imu_.propagate(navState(*nearest), nearest->bias, t, preintegration_.gravity);
   if (!propagated) return std::nullopt;
   return propagated->pose();
 }
@@ -870,6 +970,16 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"initializer", counters_.initializer},
           {"time_to_metric_scale_s", metric_scale_t_ && first_frame_t_ ? nlohmann::json(*metric_scale_t_ - *first_frame_t_)
                                                                         : nlohmann::json(nullptr)},
+          {"time_to_imu_observed_scale_s", observed_scale_t_ && first_frame_t_
+                                               ? nlohmann::json(*observed_scale_t_ - *first_frame_t_)
+                                               : nlohmann::json(nullptr)},
+          {"seeding_attempts", counters_.seeding_attempts},
+          {"seeded_maps", counters_.seeded_maps},
+          {"seed_matches", counters_.seed_matches},
+          {"seed_band_features", counters_.seed_band_features},
+          {"seed_median_range_m", counters_.seed_median_range_m},
+          {"seed_scale_correction", counters_.seed_scale_correction},
+          {"seed_points_dropped", counters_.seed_points_dropped},
           {"keyframes_created", counters_.keyframes},
           {"keyframes_in_map", map.keyFrames().size()},
           {"keyframes_culled", counters_.keyframes_culled},

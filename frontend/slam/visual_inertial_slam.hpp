@@ -40,6 +40,7 @@
 #include "core/rig.hpp"
 #include "frontend/features/orb_extractor.hpp"
 #include "frontend/inertial/inertial_initializer.hpp"
+#include "frontend/initialization/cross_camera_seeding.hpp"
 #include "frontend/initialization/monocular_map_initializer.hpp"
 #include "frontend/map/atlas.hpp"
 #include "frontend/mapping/keyframe_culling.hpp"
@@ -55,6 +56,7 @@ namespace mvp {
 struct VisualInertialSlamParams {
   OrbExtractorParams extractor;
   MonocularMapInitializerParams initializer;
+  CrossCameraSeedingParams seeding;  // YAML: initializer.seeding; used when the strategies start with it
   LocalMapTrackingParams tracking;
   TemporalTriangulationParams triangulation;
   PointFusionParams fusion;
@@ -89,6 +91,13 @@ struct VisualInertialSlamParams {
   int local_ba_window = 10;               // ORB-SLAM3: 10 keyframes in the inertial local BA
   double inertial_init_after_s = 2.0;     // ORB-SLAM3 monocular-inertial
   int inertial_init_min_keyframes = 10;   // ORB-SLAM3
+  // A seeded map (its scale known roughly) is initialized with fewer keyframes: gravity and the biases
+  // need a few preintegrations only, and at rest keyframes come every keyframe_max_interval_s (ours: 5
+  // puts the initialization at 2 s, within the 3 s the issue asks).
+  int seeded_inertial_init_min_keyframes = 5;
+  // Until the IMU itself observes the scale of a seeded map, the inertial-only MAP is tried again without
+  // the seed's prior at most this often; its first success rescales the map (then the full inertial BA).
+  double seeded_scale_check_interval_s = 1.0;
   std::vector<double> inertial_refine_after_s{5.0, 15.0};  // ORB-SLAM3's VIBA 1 and 2
   bool refine_scale = true;  // inertial-only scale and gravity before those BAs (off: the full BA alone)
   int full_ba_iterations = 20;
@@ -181,7 +190,7 @@ class VisualInertialSlam {
   };
 
   RigFrame extract(double t, const std::vector<cv::Mat>& images) const;
-  void initializeMap(std::size_t index, RigFrame frame);
+  void initializeMap(std::size_t index, RigFrame frame, const std::vector<cv::Mat>& images);
   void trackPremapFrames(Map& map);
   struct Prediction {
     SE3 pose;
@@ -207,6 +216,7 @@ class VisualInertialSlam {
   bool needKeyFrame(double t, std::size_t inliers) const;
   KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void localMapping(Map& map, KeyFrameId keyframe);
+  bool viewsInertial() const;
   void recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void recordKeyFrameView(const Map& map, KeyFrameId keyframe);
   void cullPoints(Map& map, KeyFrameId keyframe);
@@ -216,6 +226,19 @@ class VisualInertialSlam {
   InertialInitInput inertialInput(const Map& map, const std::vector<KeyFrameId>& chain) const;
   void applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain, const InertialInitResult& result);
   void refineInertial(Map& map);
+  // The map's scale from the IMU alone, the seed's prior dropped; true when it was observed and applied.
+  bool rescaleByImu(Map& map, const std::vector<KeyFrameId>& chain);
+  // A seeded map whose scale the IMU has not observed yet: try again (rate-limited).
+  void checkSeededScale(Map& map, KeyFrameId keyframe);
+  void dropUnmeasuredSeedPoints(Map& map);
+  // False once the map is held in a frame it must keep: on the plan, or merged into a lost map.
+  bool rescaleAllowed(const Map& map) const;
+  // Tries the cross-camera seeding on one frame; true when it built the map.
+  bool seedMap(std::size_t index, const RigFrame& frame, const std::vector<cv::Mat>& images);
+  // First frame's pose before any map: level by the accelerometer, yaw and position zero.
+  SE3 levelledPose(double t) const;
+  void startMapAt(std::size_t first_index, double first_t, KeyFrameId first, std::size_t last_index,
+                  double last_t, KeyFrameId last, std::size_t points);
   void cullKeyFrames(Map& map, KeyFrameId keyframe);
   void fullInertialBundleAdjustment(Map& map);
   void resetMap();
@@ -255,7 +278,11 @@ class VisualInertialSlam {
   std::atomic<bool> merge_pending_ = false;
   // A merged map is held in the first map's frame: the refinements no longer rescale or re-level it.
   bool map_frame_held_ = false;
-  std::optional<double> first_frame_t_, metric_scale_t_;
+  std::optional<double> first_frame_t_, metric_scale_t_, observed_scale_t_;
+  // The active map was seeded across the cameras and the IMU has not observed its scale yet.
+  std::atomic<bool> scale_from_seed_ = false;
+  double last_scale_check_t_ = -1e18;
+  std::vector<MapPointId> seed_unmeasured_;
 
   // Local mapping's thread and its queue of keyframes (threaded mode).
   std::thread mapper_;
@@ -277,7 +304,10 @@ class VisualInertialSlam {
     std::vector<double> refined_scales;  // each refinement's scale factor
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
-    std::string initializer;  // the two-view strategy that built the first map
+    std::string initializer;  // the strategy that built the first map
+    std::size_t seeding_attempts = 0, seeded_maps = 0, seed_matches = 0, seed_band_features = 0;
+    std::size_t seed_points_dropped = 0;
+    double seed_median_range_m = 0.0, seed_scale_correction = 0.0;
   } counters_;
 };
 

@@ -6,6 +6,7 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   VisualInertialSlamParams p;
   p.extractor = OrbExtractorParams::fromConfig(node.child("extractor", true));
   p.initializer = MonocularMapInitializerParams::fromConfig(node.child("initializer", true));
+  p.seeding = CrossCameraSeedingParams::fromConfig(node.child("initializer", true).child("seeding", true));
   p.tracking = LocalMapTrackingParams::fromConfig(node.child("tracking", true));
   p.triangulation = TemporalTriangulationParams::fromConfig(node.child("triangulation", true));
   p.fusion = PointFusionParams::fromConfig(node.child("fusion", true));
@@ -32,6 +33,10 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.local_ba_window = node.getInRange<int>("local_ba_window", p.local_ba_window, 2, 100);
   p.inertial_init_after_s = node.getInRange<double>("inertial_init_after_s", p.inertial_init_after_s, 0.5, 60.0);
   p.inertial_init_min_keyframes = node.getInRange<int>("inertial_init_min_keyframes", p.inertial_init_min_keyframes, 3, 1000);
+  p.seeded_inertial_init_min_keyframes =
+      node.getInRange<int>("seeded_inertial_init_min_keyframes", p.seeded_inertial_init_min_keyframes, 3, 1000);
+  p.seeded_scale_check_interval_s =
+      node.getInRange<double>("seeded_scale_check_interval_s", p.seeded_scale_check_interval_s, 0.0, 60.0);
   p.inertial_refine_after_s = node.get<std::vector<double>>("inertial_refine_after_s", p.inertial_refine_after_s);
   p.refine_scale = node.get<bool>("refine_scale", p.refine_scale);
   p.full_ba_iterations = node.getInRange<int>("full_ba_iterations", p.full_ba_iterations, 1, 1000);

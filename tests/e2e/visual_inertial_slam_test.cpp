@@ -116,11 +116,15 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
   EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 0u);
   EXPECT_GT(report["keyframes"].get<std::size_t>(), 10u);
-  // vio.yaml tries the gyro-aided two-view initialization first; the metric scale comes after the 2 s
-  // at rest, the walk's first parallax and the 2 s of keyframes the IMU initialization needs.
-  EXPECT_EQ(report["initializer"], "gyro_two_view");
-  EXPECT_GT(report["time_to_metric_scale_s"].get<double>(), 2.0);
-  EXPECT_LT(report["time_to_metric_scale_s"].get<double>(), 8.0);
+  // vio.yaml seeds the map across the cameras from the first frames, at rest: the IMU initialization
+  // follows after its 2 s, with the seed's scale, and the IMU measures the scale itself once walking.
+  EXPECT_EQ(report["initializer"], "cross_camera_seed");
+  EXPECT_GE(report["time_to_metric_scale_s"].get<double>(), 2.0);
+  EXPECT_LE(report["time_to_metric_scale_s"].get<double>(), 3.0);
+  EXPECT_GE(slam["seed_matches"].get<std::size_t>(), 10u);
+  EXPECT_GT(slam["seed_points_dropped"].get<std::size_t>(), 0u);
+  EXPECT_GT(slam["time_to_imu_observed_scale_s"].get<double>(), 2.0);
+  EXPECT_LT(slam["time_to_imu_observed_scale_s"].get<double>(), 8.0);
   const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_3d.rmse, 0.25);

@@ -44,7 +44,10 @@ struct Fakes {
       std::vector<StampedPose> poses = readTum(dataset_dir + "/groundtruth.tum");
       for (StampedPose& pose : poses) pose.pose.translation().x() += offset_m;
       writeTum(run_dir + "/trajectory.tum", poses);
-      nlohmann::json slam{{"time_to_metric_scale_s", 2.5 + offset_m}, {"map_resets", 1}, {"maps_merged", 1}};
+      nlohmann::json slam{{"time_to_metric_scale_s", 2.5 + offset_m},
+                          {"time_to_imu_observed_scale_s", 6.5 + offset_m},
+                          {"map_resets", 1},
+                          {"maps_merged", 1}};
       writeJsonFile(run_dir + "/run.json", nlohmann::json{{"modules", {{"slam", slam}}}});
     };
   }
@@ -87,6 +90,10 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   fs::remove(results[7].run_dir + "/report.json");
   fs::remove_all(root + "/cache/long-seed2");
   fs::create_directories(root + "/cache/long-seed2.partial");
+  // A reused run's SLAM figures are read again from its run.json (a newer tool may report more).
+  nlohmann::json rewritten = readJsonFile(results[0].run_dir + "/run.json");
+  rewritten["modules"]["slam"]["maps_merged"] = 4;
+  writeJsonFile(results[0].run_dir + "/run.json", rewritten);
   Fakes again;
   const auto resumed = runBatch(jobs, again.renderer(), again.runner(), options);
   EXPECT_EQ(again.renders.load(), 1);  // long-seed2 only
@@ -94,6 +101,8 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   int reused = 0;
   for (const BatchResult& r : resumed) reused += r.reused ? 1 : 0;
   EXPECT_EQ(reused, 6);
+  EXPECT_TRUE(resumed[0].reused);
+  EXPECT_EQ(resumed[0].report["slam"]["maps_merged"], 4);
   EXPECT_TRUE(resumed[7].rendered);  // the job that needed long-seed2 first
   EXPECT_EQ(resumed[7].report["job"]["dataset"], "long-seed2");
 
@@ -107,6 +116,7 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   EXPECT_TRUE(tables["means"][0]["wall det. F1"].is_null());  // no walls_gt.json in these datasets
   // The SLAM's figures come from each run's run.json.
   EXPECT_NEAR(tables["means"][1]["metric scale [s]"].get<double>(), 3.0, 1e-9);
+  EXPECT_NEAR(tables["means"][1]["IMU scale [s]"].get<double>(), 7.0, 1e-9);
   EXPECT_NEAR(tables["means"][1]["maps merged"].get<double>(), 1.0, 1e-9);
   const std::string markdown = batchTablesMarkdown(tables);
   EXPECT_NE(markdown.find("| short | offset_50.yaml | 2 |"), std::string::npos) << markdown;

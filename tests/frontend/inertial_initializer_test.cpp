@@ -100,6 +100,46 @@ TEST(InertialInitializer, RefusesAWindowWithoutAcceleration) {
   EXPECT_FALSE(r.failure.empty());
 }
 
+// At rest with a scale prior (a seeded map): the scale cannot be observed, gravity and the gyro bias
+// can, and the window is accepted with the prior's scale and the IMU's own scale sigma reported.
+TEST(InertialInitializer, AcceptsARestingWindowWhenTheMapKnowsItsScale) {
+  InertialInitInput input;
+  const PreintegrationParams params = PreintegrationParams::fromNoise(test::backToBackRig().imu);
+  const Eigen::Matrix3d R_visual_imu = so3::exp(Eigen::Vector3d(0.1, -0.05, 0.4));
+  ImuBias bias;
+  bias.gyro = Eigen::Vector3d(0.004, -0.003, 0.002);
+  for (int k = 0; k < 9; ++k) {
+    input.visual_poses.emplace_back(R_visual_imu, Eigen::Vector3d(0.5, 0.2, 0.0));
+    if (k == 0) continue;
+    auto pre = std::make_shared<ImuPreintegrator>(params, ImuBias());
+    const Eigen::Vector3d specific_force = R_visual_imu.transpose() * Eigen::Vector3d(0, 0, 9.81);
+    for (int i = 0; i < 250; ++i) pre->integrate(bias.gyro, specific_force, 0.001);
+    input.preintegrations.push_back(pre);
+  }
+  const InertialInitResult without = initializeInertial(input, InertialInitParams{});
+  EXPECT_FALSE(without.success);
+  input.log_scale_prior_sigma = 0.3;
+  const InertialInitResult r = initializeInertial(input, InertialInitParams{});
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_NEAR(r.scale, 1.0, 0.01);
+  EXPECT_FALSE(r.scale_observed);
+  EXPECT_GT(r.imu_log_scale_sigma, 1.0);
+  EXPECT_LE(r.log_scale_sigma, 0.3 + 1e-6);
+  EXPECT_LT(angleDeg(r.gravity_visual, Eigen::Vector3d(0, 0, -1)), 0.5);
+  EXPECT_LT((r.bias.gyro - bias.gyro).norm(), 5e-4);
+  for (const Eigen::Vector3d& v : r.velocities_visual) EXPECT_LT(v.norm(), 0.01);
+}
+
+TEST(InertialInitializer, AScalePriorDoesNotHideWhatTheImuObserves) {
+  Window w = window(1.0, 3.0, trueBias());
+  w.input.log_scale_prior_sigma = 0.3;  // the prior says 1, the IMU says kScale
+  const InertialInitResult r = initializeInertial(w.input, InertialInitParams{});
+  ASSERT_TRUE(r.success) << r.failure;
+  EXPECT_TRUE(r.scale_observed);
+  EXPECT_LT(r.imu_log_scale_sigma, 0.1);
+  EXPECT_NEAR(r.scale / kScale, 1.0, 0.05);
+}
+
 TEST(InertialInitializer, BadInputIsAnError) {
   Window w = window(1.0, 1.0, ImuBias());
   w.input.preintegrations.pop_back();

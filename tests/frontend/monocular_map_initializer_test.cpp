@@ -107,6 +107,17 @@ TEST(MonocularMapInitializer, TheStrategiesAreTriedInTheirOrderAndTheOneUsedIsRe
             TwoViewStrategy::kStandard);
   EXPECT_THROW(MonocularMapInitializerParams::fromConfig(Config::fromString("{strategies: [seeding]}", "t").root()), Error);
   EXPECT_THROW(MonocularMapInitializerParams::fromConfig(Config::fromString("{strategies: []}", "t").root()), Error);
+  const MonocularMapInitializerParams seeded = MonocularMapInitializerParams::fromConfig(
+      Config::fromString("{strategies: [cross_camera_seed, gyro_two_view]}", "t").root());
+  EXPECT_TRUE(seeded.seed_across_cameras);
+  EXPECT_EQ(seeded.strategies, std::vector<TwoViewStrategy>{TwoViewStrategy::kGyroAided});
+  EXPECT_FALSE(MonocularMapInitializerParams::fromConfig(Config::fromString("{}", "t").root()).seed_across_cameras);
+  // The seeding works on one frame, the others on two: it comes first, and a pair strategy follows it.
+  EXPECT_THROW(MonocularMapInitializerParams::fromConfig(
+                   Config::fromString("{strategies: [two_view, cross_camera_seed]}", "t").root()),
+               Error);
+  EXPECT_THROW(MonocularMapInitializerParams::fromConfig(Config::fromString("{strategies: [cross_camera_seed]}", "t").root()),
+               Error);
 }
 
 TEST(MonocularMapInitializer, APureRotationLeavesTheMapEmpty) {

@@ -1,0 +1,213 @@
+#include "frontend/initialization/cross_camera_seeding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/error.hpp"
+#include "frontend/matching/projection_matcher.hpp"
+
+namespace mvp {
+namespace {
+
+// Bilinear grey value; false outside the image or the camera's mask.
+bool sample(const RigCamera& camera, const cv::Mat& image, const Eigen::Vector2d& uv, double* value) {
+  const double x = uv.x(), y = uv.y();
+  const int u = static_cast<int>(std::floor(x)), v = static_cast<int>(std::floor(y));
+  if (u < 0 || v < 0 || u + 1 >= image.cols || v + 1 >= image.rows) return false;
+  if (!camera.valid_mask.empty() && (camera.valid_mask.at<unsigned char>(v, u) == 0 ||
+                                     camera.valid_mask.at<unsigned char>(v + 1, u + 1) == 0)) {
+    return false;
+  }
+  const double a = x - u, b = y - v;
+  const auto at = [&](int r, int c) { return static_cast<double>(image.at<unsigned char>(r, c)); };
+  *value = (1 - b) * ((1 - a) * at(v, u) + a * at(v, u + 1)) + b * ((1 - a) * at(v + 1, u) + a * at(v + 1, u + 1));
+  return true;
+}
+
+double normalizedCrossCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = static_cast<double>(a.size());
+  double mean_a = 0, mean_b = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    mean_a += a[i];
+    mean_b += b[i];
+  }
+  mean_a /= n;
+  mean_b /= n;
+  double ab = 0, aa = 0, bb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ab += (a[i] - mean_a) * (b[i] - mean_b);
+    aa += (a[i] - mean_a) * (a[i] - mean_a);
+    bb += (b[i] - mean_b) * (b[i] - mean_b);
+  }
+  return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : -1.0;
+}
+
+double standardDeviation(const std::vector<double>& values) {
+  double mean = 0, squares = 0;
+  for (const double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  for (const double v : values) squares += (v - mean) * (v - mean);
+  return std::sqrt(squares / static_cast<double>(values.size()));
+}
+
+}  // namespace
+
+CrossCameraSeedingParams CrossCameraSeedingParams::fromConfig(const ConfigNode& node) {
+  CrossCameraSeedingParams p;
+  p.front_camera = node.getInRange<int>("front_camera", p.front_camera, 0, 16);
+  p.back_camera = node.getInRange<int>("back_camera", p.back_camera, 0, 16);
+  if (p.front_camera == p.back_camera) node.fail("back_camera", "must differ from front_camera");
+  p.min_depth_m = node.getInRange<double>("min_depth_m", p.min_depth_m, 0.01, 100.0);
+  p.max_depth_m = node.getInRange<double>("max_depth_m", p.max_depth_m, 0.1, 1e4);
+  if (p.max_depth_m <= p.min_depth_m) node.fail("max_depth_m", "must exceed min_depth_m");
+  p.depth_hypotheses = node.getInRange<int>("depth_hypotheses", p.depth_hypotheses, 3, 10000);
+  p.patch_radius_px = node.getInRange<int>("patch_radius_px", p.patch_radius_px, 1, 20);
+  p.min_patch_stddev = node.getInRange<double>("min_patch_stddev", p.min_patch_stddev, 0.0, 255.0);
+  p.min_ncc = node.getInRange<double>("min_ncc", p.min_ncc, -1.0, 1.0);
+  p.min_ncc_margin = node.getInRange<double>("min_ncc_margin", p.min_ncc_margin, 0.0, 2.0);
+  p.peak_separation_px = node.getInRange<double>("peak_separation_px", p.peak_separation_px, 0.0, 100.0);
+  p.min_matches = node.getInRange<int>("min_matches", p.min_matches, 1, 100000);
+  p.seed_log_scale_sigma = node.getInRange<double>("seed_log_scale_sigma", p.seed_log_scale_sigma, 1e-3, 10.0);
+  p.after_loss = node.get<bool>("after_loss", p.after_loss);
+  return p;
+}
+
+CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat& front_image, const cv::Mat& back_image,
+                                      const Rig& rig, const CrossCameraSeedingParams& params) {
+  const RigCamera& front_camera = rig.camera(static_cast<std::size_t>(front.camera));
+  const RigCamera& back_camera =
+      rig.camera(static_cast<std::size_t>(front.camera == params.front_camera ? params.back_camera : params.front_camera));
+  if (front_image.type() != CV_8UC1 || back_image.type() != CV_8UC1) {
+    throw Error("cross-camera seeding", "", "needs 8-bit grey images of both cameras");
+  }
+  const SE3 T_back_front = back_camera.T_imu_cam.inverse() * front_camera.T_imu_cam;
+  const int K = params.depth_hypotheses;
+  const double step = std::log(params.max_depth_m / params.min_depth_m) / (K - 1);
+  const int R = params.patch_radius_px;
+
+  CrossCameraMatches result;
+  std::vector<double> front_patch, back_patch;
+  std::vector<Eigen::Vector3d> rays;
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    // The back camera must see the ray far away at least; near depths may leave its image.
+    Eigen::Vector2d uv_far;
+    if (!projectIntoCamera(back_camera, T_back_front, params.max_depth_m * front.bearings[i], &uv_far)) continue;
+    ++result.band_features;
+    front_patch.clear();
+    rays.clear();
+    const cv::Point2f& centre = front.keypoints[i].pt;
+    for (int dv = -R; dv <= R; ++dv) {
+      for (int du = -R; du <= R; ++du) {
+        const Eigen::Vector2d uv(centre.x + du, centre.y + dv);
+        double value;
+        Eigen::Vector3d ray;
+        if (!sample(front_camera, front_image, uv, &value) || !front_camera.model->unproject(uv, &ray)) break;
+        front_patch.push_back(value);
+        rays.push_back(ray.normalized());
+      }
+    }
+    const std::size_t patch_size = static_cast<std::size_t>((2 * R + 1) * (2 * R + 1));
+    if (front_patch.size() != patch_size || standardDeviation(front_patch) < params.min_patch_stddev) continue;
+
+    std::vector<double> scores(static_cast<std::size_t>(K), -2.0);
+    std::vector<Eigen::Vector2d> centres(static_cast<std::size_t>(K), Eigen::Vector2d::Zero());
+    for (int k = 0; k < K; ++k) {
+      const double depth = params.min_depth_m * std::exp(step * k);
+      back_patch.clear();
+      for (const Eigen::Vector3d& ray : rays) {
+        Eigen::Vector2d uv;
+        double value;
+        if (!back_camera.model->project(T_back_front * (depth * ray), &uv) || !sample(back_camera, back_image, uv, &value)) break;
+        back_patch.push_back(value);
+      }
+      if (back_patch.size() != patch_size) continue;
+      back_camera.model->project(T_back_front * (depth * front.bearings[i]), &centres[static_cast<std::size_t>(k)]);
+      scores[static_cast<std::size_t>(k)] = normalizedCrossCorrelation(front_patch, back_patch);
+    }
+    const int best = static_cast<int>(std::max_element(scores.begin(), scores.end()) - scores.begin());
+    const double peak = scores[static_cast<std::size_t>(best)];
+    // The ends of the searched range do not bound a peak: the true depth may lie beyond them.
+    if (peak < params.min_ncc || best == 0 || best == K - 1 || scores[static_cast<std::size_t>(best - 1)] < -1.0) continue;
+    double elsewhere = -1.0;
+    for (int k = 0; k < K; ++k) {
+      if ((centres[static_cast<std::size_t>(k)] - centres[static_cast<std::size_t>(best)]).norm() > params.peak_separation_px) {
+        elsewhere = std::max(elsewhere, scores[static_cast<std::size_t>(k)]);
+      }
+    }
+    if (peak - elsewhere < params.min_ncc_margin) continue;
+    const double before = scores[static_cast<std::size_t>(best - 1)], after = scores[static_cast<std::size_t>(best + 1)];
+    const double curvature = before - 2.0 * peak + after;
+    const double offset = curvature < 0.0 ? std::clamp(0.5 * (before - after) / curvature, -0.5, 0.5) : 0.0;
+    result.matches.push_back({static_cast<int>(i), params.min_depth_m * std::exp(step * (best + offset)), peak});
+  }
+  if (!result.matches.empty()) {
+    std::vector<double> ranges;
+    for (const CrossCameraMatch& m : result.matches) ranges.push_back(m.range_m);
+    std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
+    result.median_range_m = ranges[ranges.size() / 2];
+  }
+  return result;
+}
+
+SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
+                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params) {
+  const std::size_t front = static_cast<std::size_t>(params.front_camera);
+  const std::size_t back = static_cast<std::size_t>(params.back_camera);
+  const std::size_t needed = std::max(front, back);
+  if (needed >= rig.cameras.size() || needed >= frame.cameras.size() || needed >= images.size()) {
+    throw Error("cross-camera seeding", "", "the rig, the frame or its images have no camera " + std::to_string(needed));
+  }
+  SeededMapResult result;
+  if (images[front].empty() || images[back].empty()) {
+    result.failure = "no image of camera " + std::to_string(images[front].empty() ? front : back);
+    return result;
+  }
+  if (images[front].type() != CV_8UC1 || images[back].type() != CV_8UC1) {
+    result.failure = "the patch search needs 8-bit grey images";
+    return result;
+  }
+  // Both ways: the band's features of either camera are searched in the other.
+  const CrossCameraMatches from_front = matchAcrossCameras(frame.cameras[front], images[front], images[back], rig, params);
+  const CrossCameraMatches from_back = matchAcrossCameras(frame.cameras[back], images[back], images[front], rig, params);
+  std::vector<double> ranges;
+  for (const CrossCameraMatches* found : {&from_front, &from_back}) {
+    for (const CrossCameraMatch& m : found->matches) ranges.push_back(m.range_m);
+    result.band_features += found->band_features;
+  }
+  result.matches = ranges.size();
+  if (ranges.size() < static_cast<std::size_t>(params.min_matches)) {
+    result.failure = std::to_string(ranges.size()) + " cross-camera matches of " + std::to_string(result.band_features) +
+                     " features in the shared band";
+    return result;
+  }
+  std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
+  result.median_range_m = ranges[ranges.size() / 2];
+
+  KeyFrame keyframe;
+  keyframe.t = frame.t;
+  keyframe.T_world_imu = T_world_imu;
+  keyframe.cameras = frame.cameras;
+  result.keyframe = map.addKeyFrame(std::move(keyframe));
+  // range[c][k]: the measured range, or none (the median then).
+  std::vector<std::vector<std::optional<double>>> range(frame.cameras.size());
+  for (std::size_t c = 0; c < frame.cameras.size(); ++c) range[c].resize(frame.cameras[c].size());
+  for (const CrossCameraMatch& m : from_front.matches) range[front][static_cast<std::size_t>(m.front)] = m.range_m;
+  for (const CrossCameraMatch& m : from_back.matches) range[back][static_cast<std::size_t>(m.front)] = m.range_m;
+  for (std::size_t c = 0; c < frame.cameras.size(); ++c) {
+    const SE3 T_world_cam = T_world_imu * rig.cameras[c].T_imu_cam;
+    for (std::size_t k = 0; k < frame.cameras[c].size(); ++k) {
+      const double r = range[c][k].value_or(result.median_range_m);
+      const MapPointId id = map.addMapPoint(T_world_cam * (r * frame.cameras[c].bearings[k]),
+                                            {result.keyframe, static_cast<int>(c), static_cast<int>(k)}, rig);
+      map.updateDescriptor(id);
+      map.updateNormalAndDistances(id, rig);
+      ++result.points;
+      if (!range[c][k]) result.unmeasured.push_back(id);
+    }
+  }
+  result.success = true;
+  return result;
+}
+
+}  // namespace mvp

@@ -1,0 +1,96 @@
+#pragma once
+// Cross-camera metric seeding (paper Sec. III-B, "Fast initialization"): a first map from one rig frame.
+// Two back-to-back fisheyes of more than 180 degrees share a narrow peripheral band. A front-camera
+// feature in that band is searched in the back image along its epipolar curve, sampled over a set of
+// depth hypotheses (the rig's calibrated baseline makes the curve metric): at each hypothesis the
+// feature's patch is carried point by point into the back image (unproject, place at that depth,
+// project), which undoes the two lenses' different distortion, and scored by normalized cross
+// correlation. A clear, unique peak away from the ends of the depth range gives the feature's range.
+// Their median sets the scale, and every other feature of every camera is placed at that range along
+// its ray. The map is thus roughly metric from the first frame, also when the sequence starts at rest
+// or turning in place; the first inertial BA then recovers the depths and the scale.
+//
+// Descriptors are not used for the match: in the band a feature is near one lens's edge, where its
+// ORB patch runs into the black beyond the mask, and the other camera rarely detects the same corner
+// in so thin a ring (on the demo rig, 0 of ~100 band features matched by descriptor).
+//
+// The band is narrow (a few degrees on the Hilti rigs' masks, 20 degrees of the demo rig's images,
+// cut by the image borders) and its depths come from a baseline of centimetres, so the seeded scale is
+// coarse: the inertial initialization takes it as a prior (`seed_log_scale_sigma`), not as a fact.
+//
+// The caller holds the map's unique lock (see map.hpp).
+#include <string>
+#include <vector>
+
+#include "core/config/config.hpp"
+#include "core/rig.hpp"
+#include "frontend/initialization/monocular_map_initializer.hpp"
+#include "frontend/map/map.hpp"
+
+namespace mvp {
+
+struct CrossCameraSeedingParams {
+  int front_camera = 0;
+  int back_camera = 1;
+  // Depth hypotheses, log-spaced: the epipolar curve is sampled at their projections.
+  double min_depth_m = 0.3;
+  double max_depth_m = 30.0;
+  int depth_hypotheses = 64;       // ~8 % apart: finer than the parabola refinement needs
+  int patch_radius_px = 3;         // 7 x 7 patches
+  double min_patch_stddev = 4.0;   // grey levels: flatter patches match anywhere
+  double min_ncc = 0.9;
+  // Uniqueness: the best score elsewhere on the curve (more than `peak_separation_px` from the peak)
+  // must stay this far below the peak.
+  double min_ncc_margin = 0.1;
+  double peak_separation_px = 2.0;
+  int min_matches = 10;            // fewer: the pair strategies carry on
+  // Log-scale standard deviation the seed's scale gets in the inertial initialization (ours: the
+  // median range from a 4 cm baseline was 10-30 % off in the simulator; see docs/frontend.md).
+  double seed_log_scale_sigma = 0.3;
+  // Seed the maps started after a loss too (ours: off). The rig is usually walking then, where the
+  // points guessed at the median range pull the poses until they are dropped, while the gyro-aided
+  // two-view has parallax at once and the merge brings the lost map's metric frame back (demo_dark:
+  // APE 3D 0.21 m seeded against 0.03 m on seed 1).
+  bool after_loss = false;
+
+  // Keys: front_camera, back_camera, min_depth_m, max_depth_m, depth_hypotheses, patch_radius_px,
+  // min_patch_stddev, min_ncc, min_ncc_margin, peak_separation_px, min_matches, seed_log_scale_sigma,
+  // after_loss; all optional.
+  static CrossCameraSeedingParams fromConfig(const ConfigNode& node);
+};
+
+struct CrossCameraMatch {
+  int front = 0;         // keypoint index in the searching camera
+  double range_m = 0.0;  // distance from the searching camera's centre
+  double ncc = 0.0;
+};
+
+struct CrossCameraMatches {
+  std::vector<CrossCameraMatch> matches;
+  std::size_t band_features = 0;  // features whose ray the other camera sees too
+  double median_range_m = 0.0;    // 0 without matches
+};
+
+// The ranges of `features` (of the front or the back camera) found in the other camera's image, from
+// that camera's centre; grey images of the two cameras, the features' own first.
+CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat& front_image, const cv::Mat& back_image,
+                                      const Rig& rig, const CrossCameraSeedingParams& params);
+
+struct SeededMapResult {
+  bool success = false;
+  std::string failure;
+  KeyFrameId keyframe = 0;
+  std::size_t matches = 0;
+  std::size_t band_features = 0;
+  std::size_t points = 0;
+  double median_range_m = 0.0;
+  std::vector<MapPointId> unmeasured;  // the points placed at the median range
+};
+
+// One keyframe at `T_world_imu` holding the matched points at their range and every other feature at
+// the median range. `images`: the frame's grey images, index = rig camera. On failure (fewer than
+// min_matches) the map is left unchanged.
+SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
+                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params);
+
+}  // namespace mvp

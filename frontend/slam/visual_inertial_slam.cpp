@@ -251,6 +251,9 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
     const std::unique_lock lock(map.mutex());
     result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding);
   }
+  // The most seen over the attempts: how far from seeding a rig whose band is too thin came.
+  counters_.seed_band_features = std::max(counters_.seed_band_features, result.band_features);
+  counters_.seed_matches = std::max(counters_.seed_matches, result.matches);
   if (!result.success) {
     spdlog::trace("no seeding at t={:.2f} s: {}", frame.t, result.failure);
     return false;
@@ -259,11 +262,9 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
                 frame.t, result.matches, result.band_features, result.median_range_m, result.points);
   if (counters_.initializer.empty()) counters_.initializer = "cross_camera_seed";
   ++counters_.seeded_maps;
-  counters_.seed_matches = result.matches;
-  counters_.seed_band_features = result.band_features;
   counters_.seed_median_range_m = result.median_range_m;
   scale_from_seed_ = true;
-  seed_unmeasured_ = result.unmeasured;
+  seed_unmeasured_ = {result.unmeasured.begin(), result.unmeasured.end()};
   init_reference_.reset();
   startMapAt(index, frame.t, result.keyframe, index, frame.t, result.keyframe, result.points);
   return true;
@@ -470,9 +471,11 @@ VisualInertialSlam::TrackOutcome VisualInertialSlam::track(std::size_t index, co
   return {keyframe, true, false};
 }
 
-// A map about to be merged into a lost one is not announced as inertial: followers would start over on it.
+// Followers (walls, plan) get a map once its metric scale is the IMU's measurement: not a seeded map
+// whose scale is still a guess (the plan's corrections would then hold it at the wrong scale), nor a
+// map about to be merged into a lost one (they would start over on it).
 bool VisualInertialSlam::viewsInertial() const {
-  return inertial_initialized_ && !merge_pending_ && !(lost_map_ && scale_from_seed_);
+  return inertial_initialized_ && !merge_pending_ && !scale_from_seed_ && !seed_scale_unconfirmed_;
 }
 
 void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
@@ -484,7 +487,7 @@ void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, co
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
       const auto& id = tracked.points[c][k];
-      if (!id || !map.hasMapPoint(*id)) continue;
+      if (!id || !map.hasMapPoint(*id) || seed_unmeasured_.contains(*id)) continue;
       const MapPoint& point = map.mapPoint(*id);
       const cv::Point2f& pixel = frame.cameras[c].keypoints[k].pt;
       view->observations.push_back({*id, static_cast<int>(c), Eigen::Vector2d(pixel.x, pixel.y), point.position, point.normal});
@@ -504,7 +507,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
                                                               : localPoints(map)) {
-    if (!map.hasMapPoint(id)) continue;
+    if (!map.hasMapPoint(id) || seed_unmeasured_.contains(id)) continue;
     const MapPoint& point = map.mapPoint(id);
     map_view_->local_points.push_back({id, point.position, point.normal});
   }
@@ -637,7 +640,7 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
   const std::unique_lock lock(map.mutex());
   if (!inertial_initialized_) {
     tryInertialInitialization(map);
-  } else if (scale_from_seed_) {
+  } else if (scale_from_seed_ || seed_scale_unconfirmed_) {
     checkSeededScale(map, keyframe);
   } else if (refinements_done_ < params_.inertial_refine_after_s.size() &&
              map.keyFrame(keyframe).t - inertial_init_time_ >= params_.inertial_refine_after_s[refinements_done_]) {
@@ -758,16 +761,21 @@ bool VisualInertialSlam::rescaleByImu(Map& map, const std::vector<KeyFrameId>& c
     counters_.seed_scale_correction = result.scale;
     if (lost_map_) merge_pending_ = true;
     dropUnmeasuredSeedPoints(map);
+    seed_scale_unconfirmed_ = true;
+  }
+  scale_from_seed_ = false;
+  if (seed_scale_unconfirmed_ && result.log_scale_sigma <= params_.seeded_scale_confirm_sigma) {
+    seed_scale_unconfirmed_ = false;
     // The refinements (ORB-SLAM3's VIBA 1 and 2) count from here, as from a monocular map's
     // initialization: the window at rest said little about the accelerometer bias.
     inertial_init_time_ = t;
   }
-  scale_from_seed_ = false;
   return true;
 }
 
 // The seeded scale holds until the IMU sees enough acceleration to measure it; the first measurement
-// replaces it (the seed's depths came from a centimetre baseline).
+// replaces it (the seed's depths came from a centimetre baseline), and the next ones until one is
+// as sure as a monocular map's window of walking makes its first (seeded_scale_confirm_sigma).
 void VisualInertialSlam::checkSeededScale(Map& map, KeyFrameId keyframe) {
   const double t = map.keyFrame(keyframe).t;
   if (t - last_scale_check_t_ < params_.seeded_scale_check_interval_s) return;
@@ -862,6 +870,7 @@ void VisualInertialSlam::resetMap() {
   refinements_done_ = 0;
   map_frame_held_ = false;
   scale_from_seed_ = false;
+  seed_scale_unconfirmed_ = false;
   seed_unmeasured_.clear();
   last_scale_check_t_ = -1e18;
   ++counters_.map_resets;

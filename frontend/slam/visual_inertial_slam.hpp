@@ -28,6 +28,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -98,6 +99,10 @@ struct VisualInertialSlamParams {
   // Until the IMU itself observes the scale of a seeded map, the inertial-only MAP is tried again without
   // the seed's prior at most this often; its first success rescales the map (then the full inertial BA).
   double seeded_scale_check_interval_s = 1.0;
+  // The checks go on, rescaling each time, until the IMU's scale sigma (log) is at most this: the first
+  // measurement comes about 0.5 s into the walk, at the 0.1 a monocular map accepts after 2 s of it
+  // (ours: 0.03, what that monocular window gave on the demo tours).
+  double seeded_scale_confirm_sigma = 0.03;
   std::vector<double> inertial_refine_after_s{5.0, 15.0};  // ORB-SLAM3's VIBA 1 and 2
   bool refine_scale = true;  // inertial-only scale and gravity before those BAs (off: the full BA alone)
   int full_ba_iterations = 20;
@@ -281,8 +286,12 @@ class VisualInertialSlam {
   std::optional<double> first_frame_t_, metric_scale_t_, observed_scale_t_;
   // The active map was seeded across the cameras and the IMU has not observed its scale yet.
   std::atomic<bool> scale_from_seed_ = false;
+  // Measured once by the IMU, not yet to seeded_scale_confirm_sigma.
+  std::atomic<bool> seed_scale_unconfirmed_ = false;
   double last_scale_check_t_ = -1e18;
-  std::vector<MapPointId> seed_unmeasured_;
+  // The seed's points at the median range, until dropped: left out of the map views, their depths are
+  // guesses the wall and plan modules must not fit (guarded by the map's lock).
+  std::unordered_set<MapPointId> seed_unmeasured_;
 
   // Local mapping's thread and its queue of keyframes (threaded mode).
   std::thread mapper_;

@@ -123,7 +123,7 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   EXPECT_LE(report["time_to_metric_scale_s"].get<double>(), 3.0);
   EXPECT_GE(slam["seed_matches"].get<std::size_t>(), 10u);
   EXPECT_GT(slam["seed_points_dropped"].get<std::size_t>(), 0u);
-  EXPECT_GT(slam["time_to_imu_observed_scale_s"].get<double>(), 2.0);
+  EXPECT_GT(slam["time_to_imu_observed_scale_s"].get<double>(), report["time_to_metric_scale_s"].get<double>());
   EXPECT_LT(slam["time_to_imu_observed_scale_s"].get<double>(), 8.0);
   const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
   EXPECT_GE(e.coverage, 0.99);

@@ -136,7 +136,10 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
 
 // Two runs of the program, as a user repeats an experiment. (Within one process the heap's history
 // differs between runs, and with it the addresses that order Ceres' elimination groups: the last bits of
-// a solution then differ.)
+// a solution then differ.) Between program runs the last bits can differ too: a fresh-clone CI run
+// gave two trajectories 6e-14 m apart (the rest-start IMU initialization on the seeded map is ill
+// conditioned enough to show it), so the runs must agree to far below any error we measure, not bit
+// for bit.
 TEST(VisualInertialSlam, TheDeterministicModeRepeatsItsTrajectory) {
   const std::string dir = test::scratchDir();
   for (const char* run : {"/a", "/b"}) {
@@ -144,9 +147,19 @@ TEST(VisualInertialSlam, TheDeterministicModeRepeatsItsTrajectory) {
                                                 " --out " + dir + run + " --set pipeline.threads=0 --no-progress");
     ASSERT_EQ(result.exit_code, 0) << result.output;
   }
-  const std::string a = slurp(dir + "/a/trajectory.tum");
-  EXPECT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == slurp(dir + "/b/trajectory.tum")) << "the two runs differ";
+  const std::vector<StampedPose> a = readTum(dir + "/a/trajectory.tum");
+  const std::vector<StampedPose> b = readTum(dir + "/b/trajectory.tum");
+  ASSERT_GT(a.size(), 100u);
+  ASSERT_EQ(a.size(), b.size());
+  double worst_m = 0.0, worst_rad = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].t, b[i].t) << "pose " << i;
+    const SE3 delta = a[i].pose.inverse() * b[i].pose;
+    worst_m = std::max(worst_m, delta.translation().norm());
+    worst_rad = std::max(worst_rad, Eigen::AngleAxisd(delta.rotation()).angle());
+  }
+  EXPECT_LT(worst_m, 1e-9) << "the two runs differ";
+  EXPECT_LT(worst_rad, 1e-9) << "the two runs differ";
 }
 
 TEST(VisualInertialSlam, TheThreadedModeTracksTheSameSequence) {

@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/median.hpp"
+
 namespace mvp {
 namespace {
 
@@ -75,8 +77,7 @@ double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>&
     angles.push_back(angleToNormalDeg(line, d));
   }
   if (angles.empty()) return 0.0;
-  std::nth_element(angles.begin(), angles.begin() + static_cast<long>(angles.size() / 2), angles.end());
-  return angles[angles.size() / 2];
+  return upperMedian(std::move(angles));
 }
 
 FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t> run,

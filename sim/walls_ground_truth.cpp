@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/median.hpp"
+
 namespace mvp::sim {
 namespace {
 
@@ -41,8 +43,7 @@ nlohmann::json wallsGroundTruth(const FloorPlan& planned, const FloorPlan& as_bu
       if (surfaceOffset(as_built, face.p0 + s * dir, face.normal, &offset)) offsets.push_back(offset);
     }
     if (samples == 0 || static_cast<double>(offsets.size()) < kBuiltFraction * samples) continue;  // not built
-    std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
-    const double offset = offsets[offsets.size() / 2];
+    const double offset = upperMedian(std::move(offsets));
     const Eigen::Vector2d p0 = face.p0 + offset * face.normal;
     const Eigen::Vector2d p1 = face.p1 + offset * face.normal;
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/median.hpp"
 #include "frontend/matching/projection_matcher.hpp"
 
 namespace mvp {
@@ -144,8 +145,7 @@ CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat
   if (!result.matches.empty()) {
     std::vector<double> ranges;
     for (const CrossCameraMatch& m : result.matches) ranges.push_back(m.range_m);
-    std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
-    result.median_range_m = ranges[ranges.size() / 2];
+    result.median_range_m = upperMedian(std::move(ranges));
   }
   return result;
 }
@@ -181,8 +181,7 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
                      " features in the shared band";
     return result;
   }
-  std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
-  result.median_range_m = ranges[ranges.size() / 2];
+  result.median_range_m = upperMedian(std::move(ranges));
 
   KeyFrame keyframe;
   keyframe.t = frame.t;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/median.hpp"
 
 namespace mvp {
 
@@ -64,8 +65,7 @@ MonocularMapInitResult initializeMonocularMap(Map& map, const RigFrame& a, const
     parallaxes.push_back(std::atan2(turned.cross(fb[i]).norm(), turned.dot(fb[i])) * 180.0 / std::numbers::pi);
   }
   if (!parallaxes.empty()) {
-    std::nth_element(parallaxes.begin(), parallaxes.begin() + static_cast<std::ptrdiff_t>(parallaxes.size() / 2), parallaxes.end());
-    result.parallax_after_gyro_deg = parallaxes[parallaxes.size() / 2];
+    result.parallax_after_gyro_deg = upperMedian(std::move(parallaxes));
   }
   TwoViewResult two_view;
   for (const TwoViewStrategy strategy : params.strategies) {

@@ -11,6 +11,7 @@
 #include <opengv/sac_problems/relative_pose/TranslationOnlySacProblem.hpp>
 
 #include "core/error.hpp"
+#include "core/median.hpp"
 #include "frontend/geometry/bearing_triangulation.hpp"
 #include "frontend/initialization/relative_pose_refinement.hpp"
 
@@ -124,8 +125,7 @@ TwoViewResult solveTwoView(const std::vector<Eigen::Vector3d>& bearings_a, const
   }
   result.triangulated_count = parallaxes.size();
   if (!parallaxes.empty()) {
-    std::nth_element(parallaxes.begin(), parallaxes.begin() + static_cast<std::ptrdiff_t>(parallaxes.size() / 2), parallaxes.end());
-    result.median_parallax_deg = parallaxes[parallaxes.size() / 2] / kDeg;
+    result.median_parallax_deg = upperMedian(std::move(parallaxes)) / kDeg;
   }
   if (static_cast<double>(result.inlier_count) < params.min_inlier_ratio * static_cast<double>(n)) {
     return failed(result, "too few inliers (" + std::to_string(result.inlier_count) + " of " + std::to_string(n) + ")");

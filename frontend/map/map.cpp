@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/median.hpp"
 #include "frontend/features/descriptor_distance.hpp"
 
 namespace mvp {
@@ -144,9 +145,9 @@ void Map::updateDescriptor(MapPointId id) {
   for (std::size_t i = 0; i < descriptors.size(); ++i) {
     std::vector<int> distances;
     for (std::size_t j = 0; j < descriptors.size(); ++j) distances.push_back(descriptorDistance(descriptors[i], descriptors[j]));
-    std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2), distances.end());
-    if (distances[distances.size() / 2] < best_median) {
-      best_median = distances[distances.size() / 2];
+    const int median = upperMedian(std::move(distances));
+    if (median < best_median) {
+      best_median = median;
       best = i;
     }
   }

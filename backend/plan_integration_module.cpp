@@ -14,7 +14,8 @@
 //           keyframes as priors of its later inertial BAs.
 // The plan face goes to the wall module (topic wall_matches) for walls.json. Nothing happens without a
 // plan file in the dataset (reported as `plan: missing`), before the SLAM has anchored its map to the
-// plan, or on a map started after the anchored one (its frame is not the plan's).
+// plan, before its scale is settled (the first correction only: corrections hold the scale), or on a
+// map started after the anchored one (its frame is not the plan's).
 //
 // Keys: plan (file in the dataset folder, default floorplan.png), association {..}
 // (association_params.hpp), mini_graph {..}, propagation {..} (plan_mini_graph.hpp,
@@ -23,8 +24,10 @@
 // accepted face must hold at least this fraction of the detected extent), max_turn_deg (a match whose
 // Step 1 turns a keyframe more than this, or moves it farther than the association's gate, is not
 // committed), max_disagreement_m (nor one whose targets Step 2, holding the earlier corrections, leaves
-// farther than this across their wall).
+// farther than this across their wall), plan_tolerance_m {exterior, interior, column} (how far a face
+// may be built off its planned line: the sigma of Step 1's alignment edge across the wall).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -67,6 +70,11 @@ class PlanIntegrationModule : public Module {
     max_turn_deg_ = params.getInRange<double>("max_turn_deg", 2.0, 0.0, 180.0);
     min_overlap_ = params.getInRange<double>("min_overlap", 0.5, 0.0, 1.0);
     max_disagreement_m_ = params.getInRange<double>("max_disagreement_m", 0.1, 0.0, 100.0);
+    const ConfigNode tolerance = params.child("plan_tolerance_m", true);
+    for (const WallClass wall_class : {WallClass::Exterior, WallClass::Interior, WallClass::Column}) {
+      double& value = plan_tolerance_m_[static_cast<int>(wall_class)];
+      value = tolerance.getInRange<double>(toString(wall_class), value, 1e-6, 10.0);
+    }
     drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
   }
 
@@ -100,11 +108,13 @@ class PlanIntegrationModule : public Module {
     return {{"plan", associator_ ? plan_file_ : std::string("missing")},
             {"plan_faces", associator_ ? associator_->faces().size() : 0},
             {"walls_before_anchor", walls_before_anchor_},
+            {"walls_before_scale_settled", walls_before_scale_settled_},
             {"associations", outcomes},
             {"committed", committed_.size()},
             {"corrections", corrections_},
             {"keyframes_moved", keyframes_moved_},
             {"max_correction_m", max_shift_m_},
+            {"merge_seams", seams_.size()},
             {"propagate", propagate_},
             {"time_s", time_s_}};
   }
@@ -121,17 +131,27 @@ class PlanIntegrationModule : public Module {
       committed_.clear();
       drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
       last_position_.reset();
+      anchor_pose_.reset();
+      known_.clear();
+      seams_.clear();
     }
     if (view.plan_corrections_received > sent_.size()) {
       throw Error(name(), "map_view", "the SLAM received more plan corrections than this module sent");
     }
     if (sent_.empty()) anchor_ = view.T_plan_world;  // after the first correction the frame stays
+    scale_settled_ = view.scale_settled;
     poses_.clear();
     std::vector<std::uint64_t> ids;
+    // Keyframes that appear other than as a view's new keyframe came with a merged map: the first of
+    // them follows the merge seam.
+    const bool first_view = known_.empty();
+    std::optional<std::uint64_t> merged;
     for (const auto& [id, pose] : view.keyframe_poses) {
       poses_[id] = pose;
       ids.push_back(id);
+      if (known_.insert(id).second && !first_view && id != *view.keyframe && !merged) merged = id;
     }
+    if (merged) seams_.insert(*merged);
     // Threaded, the view may have been made before the SLAM applied our latest corrections.
     for (std::size_t k = view.plan_corrections_received; k < sent_.size(); ++k) {
       for (const auto& [id, delta] : keyframeDeltas(*sent_[k], ids)) poses_[id] = delta * poses_[id];
@@ -146,6 +166,11 @@ class PlanIntegrationModule : public Module {
     if (!associator_ || !map_ || walls.map != *map_) return;
     if (!anchor_) {
       walls_before_anchor_ += walls.walls.size();
+      return;
+    }
+    // The first correction waits for the SLAM's last rescaling: the plan then holds the map's scale.
+    if (sent_.empty() && !scale_settled_) {
+      walls_before_scale_settled_ += walls.walls.size();
       return;
     }
     for (const ConfirmedWall& wall : walls.walls) {
@@ -198,7 +223,16 @@ class PlanIntegrationModule : public Module {
     }
     problem.detected = VerticalPlane::throughPoint(horizontal(detected.normal), horizontal(0.5 * (detected.p0 + detected.p1)));
     problem.plan = VerticalPlane::throughPoint(horizontal(face.normal), horizontal(face.p0));
+    problem.detected_length_m = std::max((detected.p1 - detected.p0).norm(), 0.1);
+    problem.detected_centre = horizontal(0.5 * (detected.p0 + detected.p1));
+    problem.plan_tolerance_m = plan_tolerance_m_[static_cast<int>(face.wall_class)];
     problem.earlier_correction = !stored_.empty();
+    for (const auto& [id, unused] : stored_) {
+      if (index.count(id)) problem.corrected.push_back(index[id]);
+    }
+    for (const std::uint64_t id : seams_) {
+      if (index.count(id)) problem.seams.insert(index[id]);
+    }
     const MiniGraphResult aligned = alignToPlan(problem, mini_graph_);
     spdlog::trace("plan integration: wall {} at ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f}), face {} ({:.2f} {:.2f})-({:.2f} {:.2f}) n ({:.2f} {:.2f})",
                   wall.id, detected.p0.x(), detected.p0.y(), detected.p1.x(), detected.p1.y(), detected.normal.x(), detected.normal.y(),
@@ -213,7 +247,9 @@ class PlanIntegrationModule : public Module {
     std::vector<SE3> corrected = problem.poses;
     std::vector<std::size_t> moved;  // indices written back, in order
     if (propagate_) {
-      PropagationProblem propagation{problem.poses, problem.covisibility, aligned.targets, {}};
+      if (!anchor_pose_) anchor_pose_ = problem.poses.front();
+      PropagationProblem propagation{problem.poses, problem.covisibility, aligned.targets, {}, aligned.relative,
+                                     anchor_pose_, problem.seams};
       for (const auto& [id, stored] : stored_) {
         if (index.count(id)) propagation.previous.push_back({index[id], stored.target, stored.wall_normals});
       }
@@ -240,14 +276,23 @@ class PlanIntegrationModule : public Module {
       correction->keyframes.push_back({ids[k], poses_[ids[k]], T_world_plan * corrected[k]});
       max_shift_m_ = std::max(max_shift_m_, (corrected[k].translation() - problem.poses[k].translation()).norm());
     }
+    std::set<std::uint64_t> fresh;
     for (const CorrectedTarget& target : aligned.targets) {
       const std::uint64_t id = ids[target.keyframe];
+      fresh.insert(id);
       correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal}});
       StoredCorrection& stored = stored_[id];  // its `keyframe` index is set when it is used
       stored.target = target.target;
       stored.wall_normals = mergeWallNormals(stored.wall_normals, {target.wall_normal}, propagation_.parallel_dot);
     }
-    for (const auto& [id, delta] : keyframeDeltas(*correction, ids)) poses_[id] = delta * poses_[id];
+    for (const auto& [id, delta] : keyframeDeltas(*correction, ids)) {
+      poses_[id] = delta * poses_[id];
+      // Earlier corrections move with their keyframes, as the SLAM moves their priors (targets in the plan frame).
+      const auto earlier = stored_.find(id);
+      if (earlier != stored_.end() && !fresh.count(id)) {
+        earlier->second.target = *anchor_ * delta * T_world_plan * earlier->second.target;
+      }
+    }
     ++corrections_;
     keyframes_moved_ += correction->keyframes.size();
     spdlog::debug("plan integration: wall {} -> face {} ({}), {} targets, {} keyframes moved", wall.id, face.id,
@@ -300,10 +345,15 @@ class PlanIntegrationModule : public Module {
   double max_turn_deg_ = 2.0;
   double min_overlap_ = 0.5;
   double max_disagreement_m_ = 0.1;
+  // How far a face may be built off its planned line, by class (exterior, interior, column).
+  std::array<double, 3> plan_tolerance_m_{0.02, 0.04, 0.04};
 
   std::optional<WallAssociator> associator_;
   std::optional<std::uint64_t> map_;
   std::optional<SE3> anchor_;  // T_plan_world of map_
+  std::optional<SE3> anchor_pose_;  // the map's first keyframe (plan frame) at the first correction
+  std::set<std::uint64_t> known_;   // keyframes seen in this map's views
+  std::set<std::uint64_t> seams_;   // first keyframes after a map merge
   std::map<std::uint64_t, SE3> poses_;  // keyframe -> T_world_imu, as last published and corrected since
   std::set<std::pair<std::uint64_t, std::uint64_t>> covisibility_;
   std::map<std::uint64_t, StoredCorrection> stored_;  // keyframe -> its correction (plan frame; index refreshed per use)
@@ -313,7 +363,8 @@ class PlanIntegrationModule : public Module {
   std::optional<Eigen::Vector3d> last_position_;
 
   std::map<std::string, std::size_t> outcomes_;
-  std::size_t walls_before_anchor_ = 0, corrections_ = 0, keyframes_moved_ = 0;
+  std::size_t walls_before_anchor_ = 0, walls_before_scale_settled_ = 0, corrections_ = 0, keyframes_moved_ = 0;
+  bool scale_settled_ = false;
   double max_shift_m_ = 0.0, time_s_ = 0.0;
 };
 

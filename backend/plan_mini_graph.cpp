@@ -1,6 +1,7 @@
 #include "backend/plan_mini_graph.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "backend/optimizer.hpp"
@@ -15,15 +16,53 @@
 namespace mvp {
 namespace {
 
-// The hold of the window's oldest keyframe removes just the gauge freedom a single wall leaves: stiff
-// along the wall and vertically, nearly free across it and in yaw. Holding it hard in every direction
-// would resist the very correction the wall asks for (in tests/backend/plan_mini_graph_test.cpp a fixed
-// drifted keyframe left 0.51 of 0.75 m of error); holding it weakly in every direction (10 m) let the
-// keyframes slide 11 m along the wall on a real map, where the observers' normals differ by a few
-// milliradians and sliding along the wall is the cheapest way to trade their distances.
-constexpr double kGaugeSigmaFree_m = 10.0;    // across the wall
+// The hold of the window's oldest keyframe: stiff along the wall and vertically, where a single wall
+// leaves the window free; across it and in yaw as the drift since its reference allows. Holding it hard
+// in every direction would resist the very correction the wall asks for (in
+// tests/backend/plan_mini_graph_test.cpp a fixed drifted keyframe left 0.51 of 0.75 m of error); holding
+// it weakly in every direction (10 m) let the keyframes slide 11 m along the wall on a real map, where
+// the observers' normals differ by a few milliradians and sliding along the wall is the cheapest way to
+// trade their distances.
 constexpr double kGaugeSigmaHeld_m = 0.01;    // along it and vertically
-constexpr double kGaugeSigmaYaw_rad = 1.0;
+
+// {yaw, translation} sigmas the relative chain from the last placed keyframe before `oldest` (an
+// earlier correction, else the map's first keyframe) accumulates up to it: that chain, marginalized.
+std::pair<double, double> chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const RelativeEdgeSigmas& sigmas) {
+  std::size_t from = 0;
+  for (std::size_t k : p.corrected) {
+    if (k < oldest) from = std::max(from, k);
+  }
+  double yaw2 = 0.0, translation2 = 0.0;
+  for (std::size_t k = from; k < oldest; ++k) {
+    const auto [yaw, translation] = p.seams.count(k + 1) ? sigmas.acrossSeam() : sigmas.between(p.poses[k], p.poses[k + 1]);
+    yaw2 += yaw * yaw;
+    translation2 += translation * translation;
+  }
+  return {std::sqrt(yaw2), std::sqrt(translation2)};
+}
+
+// The factor by which a model sigma must grow so that `offset` is `sigmas` times the combined sigma of
+// the model and the plan (1 when it already is within that).
+double inflation(double offset, double sigmas, double model_sigma, double plan_sigma) {
+  if (sigmas <= 0.0 || model_sigma <= 0.0) return 1.0;
+  const double needed2 = std::pow(offset / sigmas, 2) - plan_sigma * plan_sigma;
+  return needed2 > model_sigma * model_sigma ? std::sqrt(needed2) / model_sigma : 1.0;
+}
+
+// The drift model scaled to what this wall says: its offset across the face and its turn against the
+// chain's sigmas from the last placed keyframe up to the first observer.
+RelativeEdgeSigmas driftModelFor(const MiniGraphProblem& p, std::size_t first_observer, double sigma_angle,
+                                 const MiniGraphParams& params) {
+  RelativeEdgeSigmas model = params.relative;
+  const auto [chain_yaw, chain_translation] = chainSigmas(p, first_observer, model);
+  const double offset = p.plan.signedDistance(p.detected_centre);
+  const double turn = std::remainder(p.detected.azimuth - p.plan.azimuth, 2 * M_PI);
+  const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain_yaw, sigma_angle);
+  const double translation_scale = inflation(offset, params.drift_inflation_sigmas, chain_translation, p.plan_tolerance_m);
+  model.yaw_rad *= yaw_scale, model.yaw_per_m *= yaw_scale, model.yaw_per_rad *= yaw_scale;
+  model.translation_m *= translation_scale, model.translation_per_m *= translation_scale;
+  return model;
+}
 
 // Observers, the span between them, their covisibility neighbours; the most recent `cap` of those.
 std::vector<std::size_t> freeKeyframes(const MiniGraphProblem& p, std::size_t cap) {
@@ -47,12 +86,12 @@ MiniGraphParams MiniGraphParams::fromConfig(const ConfigNode& node) {
   MiniGraphParams p;
   auto sigma = [&](const char* key, double fallback) { return node.getInRange<double>(key, fallback, 1e-9, 1e3); };
   p.alignment_sigma_angle = sigma("alignment_sigma_angle", p.alignment_sigma_angle);
-  p.alignment_sigma_distance = sigma("alignment_sigma_distance", p.alignment_sigma_distance);
+  p.wall_end_sigma_m = node.getInRange<double>("wall_end_sigma_m", p.wall_end_sigma_m, 0.0, 10.0);
   p.projection_sigma_angle = sigma("projection_sigma_angle", p.projection_sigma_angle);
   p.projection_sigma_distance = sigma("projection_sigma_distance", p.projection_sigma_distance);
-  p.relative_sigma_yaw = sigma("relative_sigma_yaw", p.relative_sigma_yaw);
-  p.relative_sigma_translation = sigma("relative_sigma_translation", p.relative_sigma_translation);
+  p.relative = RelativeEdgeSigmas::fromConfig(node);
   p.max_window = node.getInRange<std::size_t>("max_window", p.max_window, 1, 100000);
+  p.drift_inflation_sigmas = node.getInRange<double>("drift_inflation_sigmas", p.drift_inflation_sigmas, 0.0, 1e3);
   return p;
 }
 
@@ -73,22 +112,32 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   values.insertVerticalPlane(W(0), p.detected);
   values.insertVerticalPlane(F(0), p.plan);
   graph.fix(F(0));
-  graph.emplace<PlaneAlignmentFactor>(W(0), F(0), params.alignment_sigma_angle, params.alignment_sigma_distance);
+  if (!(p.detected_length_m > 0.0) || !(p.plan_tolerance_m > 0.0)) {
+    throw Error("plan mini-graph", "alignment", "the wall length and the plan tolerance must be positive");
+  }
+  const double sigma_angle = std::max(params.alignment_sigma_angle, std::sqrt(2.0) * params.wall_end_sigma_m / p.detected_length_m);
+  graph.emplace<PlaneAlignmentFactor>(W(0), F(0), sigma_angle, p.plan_tolerance_m);
+  std::size_t first_observer = p.poses.size();
+  for (const WallObservationOf& o : p.observations) first_observer = std::min(first_observer, o.keyframe);
+  const RelativeEdgeSigmas model = driftModelFor(p, first_observer, sigma_angle, params);
   for (const WallObservationOf& o : p.observations) {
     if (!in_window.count(o.keyframe)) continue;  // beyond the window cap
     graph.emplace<PlaneProjectionFactor>(X(o.keyframe), W(0), o.normal_body, o.distance_body,
                                          params.projection_sigma_angle, params.projection_sigma_distance);
   }
-  std::set<std::pair<std::size_t, std::size_t>> edges;
+  std::set<std::pair<std::size_t, std::size_t>> covisible;
+  for (const auto& [a, b] : p.covisibility) {
+    if (in_window.count(a) && in_window.count(b) && a != b) covisible.insert({std::min(a, b), std::max(a, b)});
+  }
+  std::set<std::pair<std::size_t, std::size_t>> edges = covisible;
   for (std::size_t i = 1; i < free.size(); ++i) {
     if (free[i] == free[i - 1] + 1) edges.insert({free[i - 1], free[i]});
   }
-  for (const auto& [a, b] : p.covisibility) {
-    if (in_window.count(a) && in_window.count(b) && a != b) edges.insert({std::min(a, b), std::max(a, b)});
-  }
   for (const auto& [i, j] : edges) {
-    graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]),
-                                      params.relative_sigma_yaw, params.relative_sigma_translation);
+    const bool over_seam = j == i + 1 && p.seams.count(j) && !covisible.count({i, j});
+    const auto [sigma_yaw, sigma_translation] = over_seam ? model.acrossSeam() : model.between(p.poses[i], p.poses[j]);
+    graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]), sigma_yaw,
+                                      sigma_translation);
   }
   // The map's first keyframe is the plan anchor (the initial pose) until a correction exists: the gauge.
   const std::size_t oldest = free.front();
@@ -97,9 +146,11 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   } else {
     const Eigen::Vector3d n = p.plan.normal();
     const std::vector<Eigen::Vector3d> held{Eigen::Vector3d(-n.y(), n.x(), 0.0), Eigen::Vector3d::UnitZ()};
-    const double tau = 1.0 / (kGaugeSigmaFree_m * kGaugeSigmaFree_m);
-    const PlanPriorWeights gauge{1.0 / (kGaugeSigmaHeld_m * kGaugeSigmaHeld_m) - tau, tau,
-                                 1.0 / (kGaugeSigmaYaw_rad * kGaugeSigmaYaw_rad)};
+    const auto [sigma_yaw, sigma_across] = chainSigmas(p, oldest, model);
+    const double floor = model.translation_m;  // an oldest keyframe right after its reference
+    const double tau = 1.0 / std::pow(std::max(sigma_across, floor), 2);
+    const PlanPriorWeights gauge{std::max(1.0 / (kGaugeSigmaHeld_m * kGaugeSigmaHeld_m) - tau, 0.0), tau,
+                                 1.0 / std::pow(std::max(sigma_yaw, model.yaw_rad), 2)};
     graph.emplace<PlanPriorFactor>(X(oldest), p.poses[oldest], held, gauge);
   }
 
@@ -111,6 +162,7 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;
   result.detected = values.verticalPlane(W(0));
+  result.relative = model;
   for (std::size_t k : free) result.targets.push_back({k, values.pose(X(k)), p.plan.normal()});
   return result;
 }

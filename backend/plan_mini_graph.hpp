@@ -7,11 +7,15 @@
 // the local shape. Free keyframes: the observers, the temporal gap between them and their covisibility
 // neighbours, capped at the most recent `max_window`. The map's first keyframe (the plan anchor) is the
 // gauge while no earlier plan correction exists and it is in the window; otherwise the window's oldest
-// keyframe gets a weak prior, since one wall fixes just yaw and the across-wall position. The result is corrected keyframe targets with the wall's normal, not pose
+// keyframe is held along the wall and vertically (one wall fixes just yaw and the across-wall position),
+// and across it and in yaw as firmly as the relative edges from the last placed keyframe before it (the
+// first keyframe or an earlier correction) would hold it: the drift the chain between them allows. The result is corrected keyframe targets with the wall's normal, not pose
 // edits: Step 2 propagates them.
+#include <set>
 #include <utility>
 #include <vector>
 
+#include "backend/relative_edge_sigmas.hpp"
 #include "core/config/config.hpp"
 #include "core/geometry/se3.hpp"
 #include "core/variables/vertical_plane.hpp"
@@ -19,16 +23,22 @@
 namespace mvp {
 
 struct MiniGraphParams {
-  // Lambda_B: the alignment edge, high information (the plan is the reference).
-  double alignment_sigma_angle = 1e-3;     // rad
-  double alignment_sigma_distance = 1e-3;  // m
+  // Lambda_B, the alignment edge. The paper's is "high information"; ours states what the two planes
+  // can agree to: across the wall the face's as-built tolerance (MiniGraphProblem::plan_tolerance_m), in
+  // angle the detected wall's own accuracy, its ends' error over its length (not below the floor). A
+  // 1.9 m wall fitted 1.5 deg off turned a 30 s demo's whole trajectory by that much.
+  double alignment_sigma_angle = 1e-3;     // rad, floor
+  double wall_end_sigma_m = 0.02;          // each end of the detected segment
   // Lambda_pi: a keyframe's wall measurement, about the wall fit's accuracy.
   double projection_sigma_angle = 0.01;    // rad
   double projection_sigma_distance = 0.02; // m
-  // Lambda_ij: relative edges, the SLAM estimate's local accuracy.
-  double relative_sigma_yaw = 0.005;       // rad
-  double relative_sigma_translation = 0.02;  // m
+  // Lambda_ij: relative edges, the SLAM estimate's local accuracy, growing with the motion.
+  RelativeEdgeSigmas relative;
   std::size_t max_window = 200;            // the paper's maximum window size (keyframes)
+  // The relative sigmas state a drift model. When the wall's offset or turn from its face is more than
+  // this many sigmas of what the model and the plan tolerance predict, the model was too confident: its
+  // sigmas are scaled up until the offset is that many sigmas (an adaptive, covariance-matching step).
+  double drift_inflation_sigmas = 3.0;
 
   static MiniGraphParams fromConfig(const ConfigNode& node);
 };
@@ -44,8 +54,13 @@ struct MiniGraphProblem {
   std::vector<WallObservationOf> observations;
   VerticalPlane detected;              // W_s as the map has it (world)
   VerticalPlane plan;                  // W_plan, the matched face (world = plan frame)
+  double detected_length_m = 1.0;      // W_s's extent
+  Eigen::Vector3d detected_centre = Eigen::Vector3d::Zero();  // the middle of W_s's segment
+  double plan_tolerance_m = 1e-3;      // how far W_plan may be built off its planned line
   std::vector<std::pair<std::size_t, std::size_t>> covisibility;  // keyframe pairs sharing map points
   bool earlier_correction = false;     // a previous association already anchored the map to the plan
+  std::vector<std::size_t> corrected;  // keyframes an earlier correction placed (any order)
+  std::set<std::size_t> seams;         // first keyframes after a map merge
 };
 
 struct CorrectedTarget {
@@ -56,6 +71,7 @@ struct CorrectedTarget {
 
 struct MiniGraphResult {
   std::vector<CorrectedTarget> targets;  // one per free keyframe
+  RelativeEdgeSigmas relative;           // the drift model the graph used, scaled up if the wall asked
   VerticalPlane detected;                // W_s after the alignment
   double initial_cost = 0.0, final_cost = 0.0;
 };

@@ -24,10 +24,10 @@ PropagationParams PropagationParams::fromConfig(const ConfigNode& node) {
   p.backward_keyframes = node.getInRange<std::size_t>("backward_keyframes", p.backward_keyframes, 0, 100000);
   p.min_same_axis_priors = node.getInRange<int>("min_same_axis_priors", p.min_same_axis_priors, 0, 100000);
   p.parallel_dot = node.getInRange<double>("parallel_dot", p.parallel_dot, 0.0, 1.0);
-  p.relative_sigma_yaw = node.getInRange<double>("relative_sigma_yaw", p.relative_sigma_yaw, 1e-9, 10.0);
-  p.relative_sigma_translation =
-      node.getInRange<double>("relative_sigma_translation", p.relative_sigma_translation, 1e-9, 100.0);
+  p.relative = RelativeEdgeSigmas::fromConfig(node);
   p.prior = PlanPriorWeights::fromConfig(node.child("prior", true), p.prior);
+  p.anchor_sigma_m = node.getInRange<double>("anchor_sigma_m", p.anchor_sigma_m, 1e-6, 100.0);
+  p.anchor_sigma_yaw_rad = node.getInRange<double>("anchor_sigma_yaw_rad", p.anchor_sigma_yaw_rad, 1e-6, 10.0);
   return p;
 }
 
@@ -67,17 +67,27 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
   FactorGraph graph;
   const std::size_t first = begin > 0 ? begin - 1 : 0;  // the fixed boundary keyframe (or the gauge)
   for (std::size_t k = first; k < n; ++k) values.insertPose(X(k), p.poses[k], /*four_dof=*/true);
-  if (begin > 0 || p.previous.empty()) graph.fix(X(first));
-  for (std::size_t k = first; k + 1 < n; ++k) {
-    graph.emplace<Relative4DofFactor>(X(k), X(k + 1), Relative4DofFactor::relativeOf(p.poses[k], p.poses[k + 1]),
-                                      params.relative_sigma_yaw, params.relative_sigma_translation);
+  if (begin > 0 || p.previous.empty()) {
+    graph.fix(X(first));
+  } else if (p.anchor) {
+    const double information = 1.0 / (params.anchor_sigma_m * params.anchor_sigma_m);
+    const PlanPriorWeights anchor{0.0, information, 1.0 / (params.anchor_sigma_yaw_rad * params.anchor_sigma_yaw_rad)};
+    graph.emplace<PlanPriorFactor>(X(0), *p.anchor, std::vector<Eigen::Vector3d>{}, anchor);
   }
-  std::set<std::pair<std::size_t, std::size_t>> chain;
+  const RelativeEdgeSigmas model = p.relative.value_or(params.relative);
+  const auto relativeEdge = [&](std::size_t i, std::size_t j, bool over_seam) {
+    const auto [sigma_yaw, sigma_translation] = over_seam ? model.acrossSeam() : model.between(p.poses[i], p.poses[j]);
+    graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]), sigma_yaw,
+                                      sigma_translation);
+  };
+  std::set<std::pair<std::size_t, std::size_t>> covisible;
   for (const auto& [a, b] : p.covisibility) {
     const std::size_t i = std::min(a, b), j = std::max(a, b);
-    if (i < first || j == i || j == i + 1 || !chain.insert({i, j}).second) continue;
-    graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]),
-                                      params.relative_sigma_yaw, params.relative_sigma_translation);
+    if (i < first || j == i || !covisible.insert({i, j}).second || j == i + 1) continue;
+    relativeEdge(i, j, false);
+  }
+  for (std::size_t k = first; k + 1 < n; ++k) {
+    relativeEdge(k, k + 1, p.seams.count(k + 1) && !covisible.count({k, k + 1}));
   }
   PropagationResult result;
   for (const StoredCorrection& c : p.previous) {

@@ -9,10 +9,13 @@
 // correction supports the update over several keyframes rather than one. The keyframe before the window
 // is held fixed, so the trajectory stays continuous there; when the window reaches the map's first
 // keyframe and no correction exists yet, that keyframe (the plan anchor) is the gauge.
+#include <optional>
+#include <set>
 #include <utility>
 #include <vector>
 
 #include "backend/plan_mini_graph.hpp"
+#include "backend/relative_edge_sigmas.hpp"
 #include "core/config/config.hpp"
 #include "factors/plan_prior_factor.hpp"
 
@@ -28,9 +31,13 @@ struct PropagationParams {
   std::size_t backward_keyframes = 20;  // the window starts this far before the anchor (or the fresh span)
   int min_same_axis_priors = 3;         // extend further back until this many same-axis priors are inside
   double parallel_dot = 0.9;            // |n_i . n_j| for "same axis", the association's value
-  double relative_sigma_yaw = 0.005;    // rad
-  double relative_sigma_translation = 0.02;  // m
+  RelativeEdgeSigmas relative;          // as Step 1's
   PlanPriorWeights prior = PlanPriorWeights::propagation();
+  // Once corrections exist, the map's first keyframe is no longer fixed when the window reaches it: it is
+  // held where the plan anchor (the initial pose) put it, this firmly, so a wall far away cannot turn the
+  // start of the trajectory; an initial pose known to be off is given larger sigmas.
+  double anchor_sigma_m = 0.05;
+  double anchor_sigma_yaw_rad = 0.01;
 
   // Keys as the fields; prior {s, tau, lambda_r}.
   static PropagationParams fromConfig(const ConfigNode& node);
@@ -41,6 +48,9 @@ struct PropagationProblem {
   std::vector<std::pair<std::size_t, std::size_t>> covisibility;
   std::vector<CorrectedTarget> fresh;         // Step 1's targets
   std::vector<StoredCorrection> previous;     // earlier corrections still stored
+  std::optional<RelativeEdgeSigmas> relative; // Step 1's drift model; params.relative when unset
+  std::optional<SE3> anchor;                  // the first keyframe's pose at the plan anchor
+  std::set<std::size_t> seams;                // first keyframes after a map merge
 };
 
 struct PropagationResult {

@@ -29,3 +29,4 @@ modules:
       min_overlap: 0.5    # of the detected extent on the matched face
       max_turn_deg: 2.0   # largest yaw correction one match may make
       max_disagreement_m: 0.1   # a match the earlier corrections contradict is not committed
+      plan_tolerance_m: {exterior: 0.02, interior: 0.04, column: 0.04}   # as-built deviation from the plan

@@ -77,13 +77,16 @@ double safeRatio(std::size_t numerator, std::size_t denominator) {
 // Whether `detection` lies on the wall made of `faces`; when it does, the face it is closest to (mean
 // distance to its line) and that distance.
 std::optional<std::size_t> liesOnWall(const WallFace& detection, const std::vector<Wall>& ground_truth,
-                                      const FaceGroup& faces, const WallRules& rules, double* distance) {
+                                      const FaceGroup& faces, const WallRules& rules, double* distance,
+                                      bool same_facing_only = false) {
   const Segment2 d = segmentOf(detection);
   double overlap = 0.0;
   std::optional<std::size_t> closest;
   double closest_distance = std::numeric_limits<double>::infinity();
   for (std::size_t f : faces) {
-    const Segment2 w = segmentOf(ground_truth[f].face);
+    const WallFace& face = ground_truth[f].face;
+    if (same_facing_only && detection.normal.dot(face.normal) <= 0.0) continue;
+    const Segment2 w = segmentOf(face);
     const double mean_distance = meanDistanceToLine(d, w);
     if (lineAngleDeg(d, w) > rules.max_angle_deg || mean_distance > rules.max_mean_distance_m) continue;
     overlap += overlapLength(d, w);
@@ -103,13 +106,19 @@ std::optional<std::pair<std::size_t, std::size_t>> bestWall(const WallFace& dete
                                                             double* distance) {
   std::optional<std::pair<std::size_t, std::size_t>> best;
   double best_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t w = 0; w < walls.size(); ++w) {
-    double d = 0.0;
-    const auto face = liesOnWall(detection, ground_truth, walls[w], rules, &d);
-    if (face && d < best_distance) {
-      best_distance = d;
-      best = std::make_pair(w, *face);
+  // A detection faces the side it was seen from: of a thin wall's two faces, both within reach, it lies
+  // on the one facing its way; on the other only when no face of its way is near.
+  for (const bool same_facing_only : {true, false}) {
+    if (same_facing_only && detection.normal.squaredNorm() == 0.0) continue;
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      double d = 0.0;
+      const auto face = liesOnWall(detection, ground_truth, walls[w], rules, &d, same_facing_only);
+      if (face && d < best_distance) {
+        best_distance = d;
+        best = std::make_pair(w, *face);
+      }
     }
+    if (best) break;
   }
   if (distance) *distance = best_distance;
   return best;

@@ -57,6 +57,7 @@ struct MapViewPoint {
 struct MapViewMessage : Message {
   std::uint64_t map = 0;
   bool inertial = false;
+  bool scale_settled = false;  // the SLAM will not rescale this map any more (its IMU refinements are done)
   SE3 T_world_imu;
   std::vector<std::int64_t> stamps_ns;  // per rig camera, its image's stamp (camera clock); -1 when missing
   std::vector<MapViewObservation> observations;

@@ -29,6 +29,9 @@ PlanCorrectionSummary applyPlanCorrection(Map& map, const PlanCorrectionMessage&
     KeyFrame& kf = map.keyFrame(id);
     kf.T_world_imu = delta * kf.T_world_imu;
     kf.velocity = delta.rotation() * kf.velocity;
+    // An earlier wall's target moves with its keyframe: left where it was, it would pull the keyframe
+    // back from this correction in every later BA (along this wall's normal and in yaw).
+    if (kf.plan_prior) kf.plan_prior->target = delta * kf.plan_prior->target;
   }
   summary.keyframes_moved = applied.size();
   if (applied.empty()) return summary;

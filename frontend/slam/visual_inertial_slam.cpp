@@ -478,11 +478,19 @@ bool VisualInertialSlam::viewsInertial() const {
   return inertial_initialized_ && !merge_pending_ && !scale_from_seed_ && !seed_scale_unconfirmed_;
 }
 
+// The scale will not change any more: the IMU's refinements (VIBA 1 and 2) are done, or the map is held
+// in a merged map's frame, which keeps its scale. A plan correction before that would hold the map at a
+// scale the refinements were still to correct (a plan-anchored map is not rescaled).
+bool VisualInertialSlam::scaleSettled() const {
+  return viewsInertial() && (refinements_done_ >= params_.inertial_refine_after_s.size() || map_frame_held_);
+}
+
 void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked) {
   auto view = std::make_shared<MapViewMessage>();
   view->t = frame.t;
   view->map = map.id();
   view->inertial = viewsInertial();
+  view->scale_settled = scaleSettled();
   view->T_world_imu = tracked.T_world_imu;
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
@@ -503,6 +511,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   if (!map.hasKeyFrame(keyframe)) return;
   map_view_->keyframe = keyframe;
   map_view_->inertial = viewsInertial();
+  map_view_->scale_settled = scaleSettled();
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)

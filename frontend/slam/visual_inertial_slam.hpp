@@ -222,6 +222,7 @@ class VisualInertialSlam {
   KeyFrameId insertKeyFrame(Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void localMapping(Map& map, KeyFrameId keyframe);
   bool viewsInertial() const;
+  bool scaleSettled() const;
   void recordMapView(const Map& map, const RigFrame& frame, const LocalMapTrackingResult& tracked);
   void recordKeyFrameView(const Map& map, KeyFrameId keyframe);
   void cullPoints(Map& map, KeyFrameId keyframe);
@@ -274,7 +275,7 @@ class VisualInertialSlam {
   std::atomic<double> inertial_init_time_ = 0.0;
   // Plan corrections applied: a local BA solving while one is applied drops its solution.
   std::atomic<std::size_t> map_moves_ = 0;
-  std::size_t refinements_done_ = 0;
+  std::atomic<std::size_t> refinements_done_ = 0;
   std::shared_ptr<MapViewMessage> map_view_;
   double last_relocalization_attempt_ = -1e18;
   std::optional<LostMap> lost_map_;
@@ -282,7 +283,7 @@ class VisualInertialSlam {
   // published as inertial until the merge (followers would start over on a map about to disappear).
   std::atomic<bool> merge_pending_ = false;
   // A merged map is held in the first map's frame: the refinements no longer rescale or re-level it.
-  bool map_frame_held_ = false;
+  std::atomic<bool> map_frame_held_ = false;
   std::optional<double> first_frame_t_, metric_scale_t_, observed_scale_t_;
   // The active map was seeded across the cameras and the IMU has not observed its scale yet.
   std::atomic<bool> scale_from_seed_ = false;

@@ -57,13 +57,14 @@ class PlanIntegrationModuleTest : public ::testing::Test {
   }
 
   // Keyframe views of the drifted walk, each with every keyframe so far and its two predecessors as
-  // covisible; anchored unless `anchored` is false.
-  void walk(Module& module, Collector& out, bool anchored = true) {
+  // covisible; anchored unless `anchored` is false, its scale settled unless `settled` is false.
+  void walk(Module& module, Collector& out, bool anchored = true, bool settled = true) {
     for (int k = 0; k < kKeyframes; ++k) {
       auto view = std::make_shared<MapViewMessage>();
       view->t = 0.5 * k;
       view->map = 1;
       view->inertial = true;
+      view->scale_settled = settled;
       view->keyframe = static_cast<std::uint64_t>(k);
       view->T_world_imu = view->T_world_keyframe = driftedPose(k);
       for (int j = 0; j <= k; ++j) view->keyframe_poses.emplace_back(j, driftedPose(j));
@@ -152,6 +153,18 @@ TEST_F(PlanIntegrationModuleTest, NothingIsCorrectedBeforeTheMapIsAnchoredOrForA
   const_cast<WallsMessage&>(*other_map).map = 2;
   module->process("walls", other_map, out);
   EXPECT_TRUE(out.sent["plan_correction"].empty());
+}
+
+TEST_F(PlanIntegrationModuleTest, TheFirstCorrectionWaitsForTheSlamsLastRescaling) {
+  std::unique_ptr<Module> module = make();
+  Collector out;
+  walk(*module, out, /*anchored=*/true, /*settled=*/false);
+  module->process("walls", southWall(), out);
+  EXPECT_TRUE(out.sent["plan_correction"].empty());
+  EXPECT_EQ(module->report()["walls_before_scale_settled"], 1);
+  walk(*module, out);
+  module->process("walls", southWall(), out);
+  EXPECT_EQ(out.sent["plan_correction"].size(), 1u);
 }
 
 TEST_F(PlanIntegrationModuleTest, AWallWithTooFewObserversWaits) {

@@ -35,7 +35,10 @@ MiniGraphProblem problem(bool earlier_correction) {
   const WallObservationOf& o = p.observations[8];
   const SE3& T = p.poses[o.keyframe];
   const Eigen::Vector3d n_w = T.rotation() * o.normal_body;
-  p.detected = VerticalPlane::throughPoint(n_w, T.translation() + n_w * (-o.distance_body));
+  p.detected_centre = T.translation() + n_w * (-o.distance_body);
+  p.detected = VerticalPlane::throughPoint(n_w, p.detected_centre);
+  p.detected_length_m = 7.5;  // keyframes 20-35, 0.5 m apart
+  p.plan_tolerance_m = 0.02;
   for (int k = 0; k + 2 < kKeyframes; ++k) p.covisibility.push_back({static_cast<std::size_t>(k), static_cast<std::size_t>(k + 2)});
   p.plan = kPlanWall;
   p.earlier_correction = earlier_correction;
@@ -51,13 +54,16 @@ TEST(PlanMiniGraph, AligningTheDetectedWallCorrectsItsObservers) {
     // Free: observers 20-35 and their covisibility neighbours 18-37.
     ASSERT_EQ(r.targets.size(), 20u) << "earlier " << earlier;
     EXPECT_EQ(r.targets.front().keyframe, 18u);
-    EXPECT_NEAR(std::remainder(r.detected.azimuth - kPlanWall.azimuth, 2 * M_PI), 0.0, 0.002);
-    EXPECT_NEAR(r.detected.distance, kPlanWall.distance, 0.005);
+    // W_s lands within its angular accuracy (2 cm at each end of 7.5 m: 0.004 rad) and the plan tolerance.
+    EXPECT_NEAR(std::remainder(r.detected.azimuth - kPlanWall.azimuth, 2 * M_PI), 0.0, 0.004);
+    EXPECT_NEAR(r.detected.distance, kPlanWall.distance, 0.02);
     for (const CorrectedTarget& t : r.targets) {
       const int k = static_cast<int>(t.keyframe);
       if (k < 20 || k > 35) continue;  // the observers
       EXPECT_LT(acrossWallError(t.target, k), 0.5 * acrossWallError(p.poses[t.keyframe], k)) << "keyframe " << k;
-      EXPECT_LT(acrossWallError(t.target, k), 0.07) << "keyframe " << k << " earlier " << earlier;
+      // The drift (1.7 deg, 0.25 m) is far beyond the drift model: the model is scaled up until the wall's
+      // offset is three of its sigmas, which leaves a few cm at the far observers.
+      EXPECT_LT(acrossWallError(t.target, k), 0.1) << "keyframe " << k << " earlier " << earlier;
       EXPECT_NEAR(yawOf(t.target.rotation()), 0.0, 0.01) << "keyframe " << k;
       EXPECT_LT((t.wall_normal - kPlanWall.normal()).norm(), 1e-12);
     }
@@ -83,6 +89,28 @@ TEST(PlanMiniGraph, AlongTheWallAndVerticallyTheKeyframesStay) {
   }
 }
 
+// No drift at all, but the face was built 8 cm off its planned line (two of the interior tolerance's
+// sigmas). The drift model allows about 6 cm over the 9 m from the first keyframe to the window, so the
+// graph splits the offset between drift and tolerance instead of moving the keyframes the whole way.
+TEST(PlanMiniGraph, AFaceBuiltOffItsLineWithinTheToleranceMovesTheKeyframesLittle) {
+  MiniGraphProblem p = problem(false);
+  for (int k = 0; k < kKeyframes; ++k) p.poses[k] = truePose(k);
+  p.detected_centre = Eigen::Vector3d(14.0, 0.0, 1.3);
+  p.detected = kPlanWall;
+  p.plan = VerticalPlane{kPlanWall.azimuth, kPlanWall.distance + 0.08};
+  p.plan_tolerance_m = 0.04;
+  const MiniGraphResult r = alignToPlan(p, MiniGraphParams{});
+  for (const CorrectedTarget& t : r.targets) {
+    EXPECT_LT(acrossWallError(t.target, static_cast<int>(t.keyframe)), 0.065) << "keyframe " << t.keyframe;
+  }
+  // The same offset against the paper's rigid plan (1 mm) moves them farther.
+  p.plan_tolerance_m = 1e-3;
+  const MiniGraphResult rigid = alignToPlan(p, MiniGraphParams{});
+  const int mid = 10;  // keyframe 28, mid-wall
+  const int k = static_cast<int>(r.targets[mid].keyframe);
+  EXPECT_GT(acrossWallError(rigid.targets[mid].target, k), acrossWallError(r.targets[mid].target, k) + 0.01);
+}
+
 TEST(PlanMiniGraph, TheWindowIsCappedToTheMostRecentKeyframes) {
   MiniGraphParams params;
   params.max_window = 8;
@@ -98,6 +126,12 @@ TEST(PlanMiniGraph, BadProblemsAreErrors) {
   EXPECT_THROW(alignToPlan(p, MiniGraphParams{}), Error);
   p = problem(false);
   p.covisibility.push_back({0, 99});
+  EXPECT_THROW(alignToPlan(p, MiniGraphParams{}), Error);
+  p = problem(false);
+  p.plan_tolerance_m = 0.0;
+  EXPECT_THROW(alignToPlan(p, MiniGraphParams{}), Error);
+  p = problem(false);
+  p.detected_length_m = -1.0;
   EXPECT_THROW(alignToPlan(p, MiniGraphParams{}), Error);
 }
 

@@ -272,11 +272,14 @@ TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
 // The full pipeline (configs/full.yaml) on the short sequence: a wall is matched to its right plan face and
 // the correction is written back. The sequence matches one wall, across which the estimate was already
 // within 6 cm, so the run must not get worse (a wrong or runaway correction would show here); the gain
-// on the 30 s demo and the replays is in benchmarks/results/plan_replays.md.
+// on the built-in site and the replays is in benchmarks/results/plan_sim.md and plan_replays.md.
 TEST(PlanIntegration, CommitsARightMatchAndWritesItBackWithoutHarm) {
   const std::string with_plan = test::scratchDir() + "/full", without = test::scratchDir() + "/no_plan";
-  const nlohmann::json report = runVio(shortSequence(), with_plan, {}, "full.yaml");
-  runVio(shortSequence(), without, {}, "ablations/no_plan.yaml");
+  // The first correction waits for the IMU's last scale refinement (15 s after its initialization by
+  // default); on this 15 s sequence both runs refine at 2 and 4 s instead.
+  const std::vector<std::string> refinements{"modules.slam.params.slam.inertial_refine_after_s=[2,4]"};
+  const nlohmann::json report = runVio(shortSequence(), with_plan, refinements, "full.yaml");
+  runVio(shortSequence(), without, refinements, "ablations/no_plan.yaml");
   const nlohmann::json& plan = report["modules"]["plan"];
   EXPECT_GE(plan["committed"].get<std::size_t>(), 1u) << plan.dump(1);
   EXPECT_GE(report["modules"]["slam"]["plan_corrections"].get<std::size_t>(), 1u);

@@ -134,6 +134,22 @@ TEST(WallEvaluation, CollinearFacesOfOneWallAreOneWall) {
   EXPECT_EQ(faces.detection.fp, 1u);
 }
 
+TEST(WallEvaluation, ADetectionGoesToTheFaceOfAThinWallThatFacesItsWay) {
+  // A 12 cm partition: its south face at y = 0 facing -y, its north face at y = 0.12 facing +y. The
+  // detection was seen from the south but fitted 9 cm in, closer to the north face's line; its match is
+  // the south face, which is right for the side it was seen from.
+  const WallFace south = face({0, 0}, {6, 0}, {0, -1}), north = face({0, 0.12}, {6, 0.12}, {0, 1});
+  const std::vector<Wall> ground_truth{groundTruthWall(south), groundTruthWall(north)};
+  std::vector<Eigen::Vector3d> map = pointsOn(south, 30);
+  const auto behind = pointsOn(north, 30);
+  map.insert(map.end(), behind.begin(), behind.end());
+  const std::vector<Wall> detected{detectedWall(face({0.2, 0.09}, {5.8, 0.09}, {0, -1}), south)};
+  const WallEvaluation e = evaluateWalls(ground_truth, detected, map, true);
+  EXPECT_EQ(e.detection.tp, 1u);
+  EXPECT_EQ(e.matching.tp, 1u);
+  EXPECT_EQ(e.matching.fp, 0u);
+}
+
 TEST(WallEvaluation, LiesOnThresholds) {
   const WallFace wall = face({0, 0}, {10, 0}, {0, 1});
   const WallRules rules;

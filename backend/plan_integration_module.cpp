@@ -221,10 +221,10 @@ class PlanIntegrationModule : public Module {
     for (const auto& [a, b] : covisibility_) {
       if (index.count(a) && index.count(b)) problem.covisibility.emplace_back(index[a], index[b]);
     }
-    problem.detected = VerticalPlane::throughPoint(horizontal(detected.normal), horizontal(0.5 * (detected.p0 + detected.p1)));
+    problem.detected_centre = horizontal(0.5 * (detected.p0 + detected.p1));
+    problem.detected = VerticalPlane::throughPoint(horizontal(detected.normal), problem.detected_centre);
     problem.plan = VerticalPlane::throughPoint(horizontal(face.normal), horizontal(face.p0));
     problem.detected_length_m = std::max((detected.p1 - detected.p0).norm(), 0.1);
-    problem.detected_centre = horizontal(0.5 * (detected.p0 + detected.p1));
     problem.plan_tolerance_m = plan_tolerance_m_[static_cast<int>(face.wall_class)];
     problem.earlier_correction = !stored_.empty();
     for (const auto& [id, unused] : stored_) {

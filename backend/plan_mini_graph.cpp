@@ -34,7 +34,7 @@ std::pair<double, double> chainSigmas(const MiniGraphProblem& p, std::size_t old
   }
   double yaw2 = 0.0, translation2 = 0.0;
   for (std::size_t k = from; k < oldest; ++k) {
-    const auto [yaw, translation] = p.seams.count(k + 1) ? sigmas.acrossSeam() : sigmas.between(p.poses[k], p.poses[k + 1]);
+    const auto [yaw, translation] = sigmas.between(p.poses[k], p.poses[k + 1], p.seams.count(k + 1) > 0);
     yaw2 += yaw * yaw;
     translation2 += translation * translation;
   }
@@ -135,7 +135,7 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   }
   for (const auto& [i, j] : edges) {
     const bool over_seam = j == i + 1 && p.seams.count(j) && !covisible.count({i, j});
-    const auto [sigma_yaw, sigma_translation] = over_seam ? model.acrossSeam() : model.between(p.poses[i], p.poses[j]);
+    const auto [sigma_yaw, sigma_translation] = model.between(p.poses[i], p.poses[j], over_seam);
     graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]), sigma_yaw,
                                       sigma_translation);
   }

@@ -76,7 +76,7 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
   }
   const RelativeEdgeSigmas model = p.relative.value_or(params.relative);
   const auto relativeEdge = [&](std::size_t i, std::size_t j, bool over_seam) {
-    const auto [sigma_yaw, sigma_translation] = over_seam ? model.acrossSeam() : model.between(p.poses[i], p.poses[j]);
+    const auto [sigma_yaw, sigma_translation] = model.between(p.poses[i], p.poses[j], over_seam);
     graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]), sigma_yaw,
                                       sigma_translation);
   };

@@ -6,7 +6,8 @@
 
 namespace mvp {
 
-std::pair<double, double> RelativeEdgeSigmas::between(const SE3& T_world_i, const SE3& T_world_j) const {
+std::pair<double, double> RelativeEdgeSigmas::between(const SE3& T_world_i, const SE3& T_world_j, bool over_seam) const {
+  if (over_seam) return {seam_yaw_rad, seam_translation_m};
   const double travelled = (T_world_j.translation() - T_world_i.translation()).norm();
   const double turned = std::abs(std::remainder(yawOf(T_world_j.rotation()) - yawOf(T_world_i.rotation()), 2 * M_PI));
   return {yaw_rad + yaw_per_m * travelled + yaw_per_rad * turned, translation_m + translation_per_m * travelled};

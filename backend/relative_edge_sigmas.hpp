@@ -22,10 +22,9 @@ struct RelativeEdgeSigmas {
   double seam_yaw_rad = 0.05;
   double seam_translation_m = 1.0;
 
-  // {sigma_yaw, sigma_translation} of the edge between two keyframe poses.
-  std::pair<double, double> between(const SE3& T_world_i, const SE3& T_world_j) const;
-  // The same for consecutive keyframes, one of them the first after a merge seam.
-  std::pair<double, double> acrossSeam() const { return {seam_yaw_rad, seam_translation_m}; }
+  // {sigma_yaw, sigma_translation} of the edge between two keyframe poses; the seam's sigmas when the
+  // edge joins the keyframes on either side of a merge seam by dead reckoning alone.
+  std::pair<double, double> between(const SE3& T_world_i, const SE3& T_world_j, bool over_seam = false) const;
 
   // Keys relative_sigma_yaw, relative_yaw_per_m, relative_yaw_per_rad, relative_sigma_translation,
   // relative_translation_per_m, seam_sigma_yaw, seam_sigma_translation (all optional).

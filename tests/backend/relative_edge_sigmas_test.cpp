@@ -21,6 +21,9 @@ TEST(RelativeEdgeSigmas, KeyframesAtRestAreHeldTightlyAndMotionLoosensTheEdge) {
 
   const SE3 turned(rotationFromYaw(-0.5), a.translation());
   EXPECT_NEAR(sigmas.between(a, turned).first, sigmas.yaw_rad + 0.5 * sigmas.yaw_per_rad, 1e-12);
+
+  // Over a merge seam the edge is as loose as dead reckoning over the lost interval.
+  EXPECT_EQ(sigmas.between(a, a, /*over_seam=*/true), std::make_pair(sigmas.seam_yaw_rad, sigmas.seam_translation_m));
 }
 
 }  // namespace

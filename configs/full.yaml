@@ -6,16 +6,17 @@ description: MVP-SLAM, the full pipeline (SLAM + walls + floor-plan integration)
 base: walls.yaml
 modules:
   # The plan integration keeps the wall module's earlier operating point (local-map views, 20 points per
-  # segment, no view-angle tests, no occlusion check across keyframes): with the new one (walls.yaml) its
-  # matches on the e2e short sequence were all right, yet the write-back left the plan-frame APE 2 cm
-  # worse than without the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's
-  # write-back problem (docs/walls.md).
+  # segment split at 0.6 m gaps, no view-angle tests, no occlusion check across keyframes, labels of fused
+  # points lost): with the new one (walls.yaml) its matches on the e2e short sequence were all right, yet
+  # the write-back left the plan-frame APE 2 cm worse than without the plan, where the earlier walls
+  # improve it by 2.5 cm. That is issue 11's write-back problem (docs/walls.md).
   - name: slam
     params:
       slam: {map_view_radius_m: 0.0}
   - name: walls
     params:
-      fit: {min_inliers: 20, max_view_angle_deg: 90, max_incidence_deg: 90}
+      labels: {carry_over_fused: false}
+      fit: {min_inliers: 20, max_gap_m: 0.6, max_view_angle_deg: 90, max_incidence_deg: 90}
       occlusion: {across_keyframes: false}
   - name: plan
     type: plan_integration

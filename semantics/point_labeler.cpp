@@ -17,7 +17,18 @@ PointLabelerParams PointLabelerParams::fromConfig(const ConfigNode& node) {
   p.depth_max_m = node.getInRange<double>("depth_max_m", p.depth_max_m, p.depth_min_m, 1000.0);
   p.withholding = node.get<bool>("withholding", p.withholding);
   p.withhold_observations = node.getInRange<int>("withhold_observations", p.withhold_observations, 0, 1000);
+  p.carry_over_fused = node.get<bool>("carry_over_fused", p.carry_over_fused);
   return p;
+}
+
+PointLabelState PointLabeler::merge(const PointLabelState& kept, const PointLabelState& merged) const {
+  PointLabelState joined = kept;
+  joined.observations = kept.observations + merged.observations;
+  joined.counter = std::clamp(kept.counter + merged.counter, -params_.saturation, params_.saturation);
+  if (!params_.hysteresis) return joined;
+  if (joined.counter >= params_.flip_margin) joined.wall = true;
+  if (joined.counter <= -params_.flip_margin) joined.wall = false;
+  return joined;
 }
 
 bool PointLabeler::observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,

@@ -23,6 +23,8 @@ struct PointLabelerParams {
   double depth_max_m = 8.0;
   bool withholding = true;
   int withhold_observations = 3;  // labelled observations before a point may be a wall point
+  // A point the SLAM fused into another passes its labels on (off: they are lost with its id, as before).
+  bool carry_over_fused = true;
 
   static PointLabelerParams fromConfig(const ConfigNode& node);
 };
@@ -44,6 +46,9 @@ class PointLabeler {
   bool observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
                const Eigen::Vector3d& viewing_normal_w, PointLabelState* state) const;
   bool isWall(const PointLabelState& state) const;
+  // One point's state from two that turned out to be the same point (the SLAM fused them): the
+  // evidence adds up (saturated); between the flip margins the kept point's label stays.
+  PointLabelState merge(const PointLabelState& kept, const PointLabelState& merged) const;
 
   const PointLabelerParams& params() const { return params_; }
 

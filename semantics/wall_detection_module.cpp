@@ -129,6 +129,7 @@ class WallDetectionModule : public Module {
       fit_poses_.clear();
     }
     map_ = view.map;
+    detector_->mergePoints(view.merged_points);
     if (label_rate_hz_ <= 0.0 || !last_labelled_ || view.t - *last_labelled_ >= 0.9 / label_rate_hz_) {
       label(view);
       last_labelled_ = view.t;

@@ -18,6 +18,18 @@ void WallDetector::observe(const std::vector<LabelledObservation>& observations)
   }
 }
 
+void WallDetector::mergePoints(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& merges) {
+  if (!params_.labels.carry_over_fused) return;
+  for (const auto& [from, into] : merges) {
+    const auto it = labels_.find(from);
+    if (it == labels_.end()) continue;
+    const PointLabelState merged = it->second;
+    labels_.erase(it);
+    const auto kept = labels_.find(into);
+    labels_[into] = kept == labels_.end() ? merged : labeler_.merge(kept->second, merged);
+  }
+}
+
 bool WallDetector::isWallPoint(std::uint64_t point) const {
   const auto it = labels_.find(point);
   return it != labels_.end() && labeler_.isWall(it->second);

@@ -47,6 +47,8 @@ class WallDetector {
       : params_(params), labeler_(params.labels), tracker_(params.track) {}
 
   void observe(const std::vector<LabelledObservation>& observations);
+  // Points the SLAM fused, (merged away, kept): the labels of the first join the second's.
+  void mergePoints(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& merges);
   // Fits the wall points among `local_points` (current positions, e.g. after local BA) at keyframe
   // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`; fits the
   // keyframe's own `sight_lines` see through are dropped (occlusion), and tracked walls that the sight

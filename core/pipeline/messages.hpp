@@ -61,6 +61,9 @@ struct MapViewMessage : Message {
   SE3 T_world_imu;
   std::vector<std::int64_t> stamps_ns;  // per rig camera, its image's stamp (camera clock); -1 when missing
   std::vector<MapViewObservation> observations;
+  // Map points fused since the previous view, (merged away, kept), in the order fused: followers keyed
+  // by point id carry what they know of the first over to the second.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> merged_points;
   std::optional<std::uint64_t> keyframe;
   SE3 T_world_keyframe;  // the keyframe's pose after local mapping
   std::vector<MapViewPoint> local_points;

@@ -39,7 +39,9 @@ void fuseInto(Map& map, KeyFrameId target, const std::vector<MapPointId>& points
       } else if (*present != point) {
         // ORB-SLAM3 keeps the point with more observations.
         const bool keep_present = map.mapPoint(*present).observations.size() >= map.mapPoint(point).observations.size();
-        map.replaceMapPoint(keep_present ? point : *present, keep_present ? *present : point, rig);
+        const MapPointId from = keep_present ? point : *present, into = keep_present ? *present : point;
+        map.replaceMapPoint(from, into, rig);
+        counts.merges.emplace_back(from, into);
         ++counts.merged;
       }
     }

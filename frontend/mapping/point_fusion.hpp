@@ -27,6 +27,7 @@ struct PointFusionParams {
 struct PointFusionCounts {
   std::size_t merged = 0;        // duplicates merged into one point
   std::size_t observations_added = 0;
+  std::vector<std::pair<MapPointId, MapPointId>> merges;  // (merged away, kept), in order
 };
 
 PointFusionCounts fuseWithNeighbours(Map& map, KeyFrameId keyframe, const std::vector<KeyFrameId>& neighbours,

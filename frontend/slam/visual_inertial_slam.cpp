@@ -492,6 +492,7 @@ void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, co
   view->inertial = viewsInertial();
   view->scale_settled = scaleSettled();
   view->T_world_imu = tracked.T_world_imu;
+  view->merged_points = std::exchange(unpublished_merges_, {});
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
     for (std::size_t k = 0; k < tracked.points[c].size(); ++k) {
       const auto& id = tracked.points[c][k];
@@ -616,6 +617,7 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
       const PointFusionCounts fused = fuseWithNeighbours(map, keyframe, {neighbours.begin(), neighbours.end()}, rig_, params_.fusion);
       counters_.points_fused += fused.merged;
       counters_.fusion_observations += fused.observations_added;
+      unpublished_merges_.insert(unpublished_merges_.end(), fused.merges.begin(), fused.merges.end());
     }
   }
 
@@ -875,6 +877,7 @@ void VisualInertialSlam::resetMap() {
   init_reference_.reset();
   premap_.clear();
   recent_points_.clear();
+  unpublished_merges_.clear();
   inertial_initialized_ = false;
   refinements_done_ = 0;
   map_frame_held_ = false;

@@ -268,6 +268,8 @@ class VisualInertialSlam {
   bool map_ready_ = false;
   std::optional<KeyFrameId> last_keyframe_;
   std::vector<MapPointId> recent_points_;  // created in the last keyframes, on trial (culling)
+  // Fusions not yet in a map view; guarded by the map's lock (fusion and views both hold it).
+  std::vector<std::pair<MapPointId, MapPointId>> unpublished_merges_;
   std::size_t last_keyframe_tracked_ = 0;
   // The last two tracked frames, for the motion model before the IMU is initialized.
   std::optional<std::pair<double, SE3>> last_tracked_, before_last_tracked_;

@@ -99,6 +99,8 @@ TEST(PointFusion, MergesAPointMappedByBothCamerasAndExtendsTracks) {
   RecordProperty("merged", std::to_string(counts.merged));
   RecordProperty("observations_added", std::to_string(counts.observations_added));
   EXPECT_GE(counts.merged, s.duplicated * 9 / 10);
+  ASSERT_EQ(counts.merges.size(), counts.merged);
+  for (const auto& [from, into] : counts.merges) EXPECT_FALSE(s.map.hasMapPoint(from));
   EXPECT_EQ(s.map.mapPoints().size(), points_before - counts.merged);
   EXPECT_GT(counts.observations_added, 100u);
 

@@ -30,6 +30,28 @@ TEST(PointLabeler, HysteresisIgnoresIsolatedContraryLabels) {
   EXPECT_EQ(decisions(labeler, "wwwwwwwfffffff"), "..WWWWWWWWWWW.");
 }
 
+// A point the SLAM fused into another: the evidence of both counts, so the kept point is no longer
+// withheld and a weak contrary label of its own does not outvote the merged one's.
+TEST(PointLabeler, AFusedPointKeepsTheEvidenceOfBoth) {
+  const PointLabeler labeler{PointLabelerParams{}};
+  const auto feed = [&](const std::string& labels) {
+    PointLabelState state;
+    for (char c : labels) {
+      labeler.observe(c == 'w' ? SemanticClass::Wall : SemanticClass::Floor, kPoint, kCamera, kLevelView, &state);
+    }
+    return state;
+  };
+  const PointLabelState kept = feed("w"), merged = feed("wwww");
+  EXPECT_FALSE(labeler.isWall(kept));  // withheld: one observation
+  const PointLabelState joined = labeler.merge(kept, merged);
+  EXPECT_EQ(joined.observations, 5);
+  EXPECT_EQ(joined.counter, 5);
+  EXPECT_TRUE(labeler.isWall(joined));
+  // Saturated, and the contrary evidence subtracts.
+  EXPECT_EQ(labeler.merge(feed("wwwwww"), feed("wwwwww")).counter, 5);
+  EXPECT_FALSE(labeler.merge(feed("fff"), feed("w")).wall);
+}
+
 TEST(PointLabeler, WithoutHysteresisTheLastLabelWins) {
   PointLabelerParams params;
   params.hysteresis = false;

@@ -135,6 +135,27 @@ TEST(WallDetector, DropsAWallThatTheSightLinesOfItsKeyframesPassThrough) {
   EXPECT_EQ(wallsAfterSightLines(4, 4), Walls(0, 1));
 }
 
+TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
+  WallDetector detector{WallDetectorParams{}};
+  const Eigen::Vector3d point(3.0, 0.0, 1.5), camera(0.0, 0.0, 1.3);
+  const Eigen::Vector3d view = (camera - point).normalized();
+  std::vector<LabelledObservation> seen;
+  for (int i = 0; i < 4; ++i) seen.push_back({7, point, camera, view, SemanticClass::Wall});
+  seen.push_back({9, point, camera, view, SemanticClass::Wall});
+  detector.observe(seen);
+  EXPECT_TRUE(detector.isWallPoint(7));
+  EXPECT_FALSE(detector.isWallPoint(9));  // withheld
+  WallDetectorParams off;
+  off.labels.carry_over_fused = false;
+  WallDetector forgetting{off};
+  forgetting.observe(seen);
+  detector.mergePoints({{7, 9}, {42, 9}});  // 42 was never labelled
+  forgetting.mergePoints({{7, 9}});
+  EXPECT_FALSE(detector.isWallPoint(7));
+  EXPECT_TRUE(detector.isWallPoint(9));
+  EXPECT_FALSE(forgetting.isWallPoint(9));  // still withheld: 7's labels went with it
+}
+
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
       "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04}\ntrack: {confirm_fits: 4}\nlocal_radius_m: 6\n", "w.yaml");

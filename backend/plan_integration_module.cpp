@@ -23,7 +23,10 @@
 // ablation), min_observers (keyframes that measured a wall before it is associated), min_overlap (the
 // accepted face must hold at least this fraction of the detected extent), max_turn_deg (a match whose
 // Step 1 turns a keyframe more than this, or moves it farther than the association's gate, is not
-// committed), max_disagreement_m (nor one whose targets Step 2, holding the earlier corrections, leaves
+// committed; the first may turn by 3 sigmas of the initial pose's yaw, when that is more),
+// initial_pose_sigma {xy_m, yaw_deg} (how far init_pose.tum may be off, default 0: exact; Steps 1 and 2
+// then hold the first keyframe only that firmly and spread a first correction on an axis from the start),
+// max_disagreement_m (nor one whose targets Step 2, holding the earlier corrections, leaves
 // farther than this across their wall), plan_tolerance_m {exterior, interior, column} (how far a face
 // may be built off its planned line: the sigma of Step 1's alignment edge across the wall).
 #include <algorithm>
@@ -65,6 +68,9 @@ class PlanIntegrationModule : public Module {
     association_ = AssociationParams::fromConfig(params.child("association", true));
     mini_graph_ = MiniGraphParams::fromConfig(params.child("mini_graph", true));
     propagation_ = PropagationParams::fromConfig(params.child("propagation", true));
+    const ConfigNode initial = params.child("initial_pose_sigma", true);
+    propagation_.initial_sigma_m = initial.getInRange<double>("xy_m", 0.0, 0.0, 100.0);
+    propagation_.initial_sigma_yaw_rad = initial.getInRange<double>("yaw_deg", 0.0, 0.0, 90.0) * M_PI / 180.0;
     propagate_ = params.get<bool>("propagate", true);
     min_observers_ = params.getInRange<int>("min_observers", 3, 1, 100000);
     max_turn_deg_ = params.getInRange<double>("max_turn_deg", 2.0, 0.0, 180.0);
@@ -227,6 +233,8 @@ class PlanIntegrationModule : public Module {
     problem.detected_length_m = std::max((detected.p1 - detected.p0).norm(), 0.1);
     problem.plan_tolerance_m = plan_tolerance_m_[static_cast<int>(face.wall_class)];
     problem.earlier_correction = !stored_.empty();
+    problem.anchor_sigma_m = propagation_.initial_sigma_m;
+    problem.anchor_sigma_yaw_rad = propagation_.initial_sigma_yaw_rad;
     for (const auto& [id, unused] : stored_) {
       if (index.count(id)) problem.corrected.push_back(index[id]);
     }
@@ -305,12 +313,15 @@ class PlanIntegrationModule : public Module {
   // A match moves its observers at most by what the association's gate allowed and turns them by at most
   // max_turn_deg: a bigger correction means the match is wrong (on floor_2-2025-05-05 a 0.43 m plan face
   // 3.6 deg off its wall turned the map and sent it 3 m off), and the paper's corrections are bounded.
+  // The first correction may also turn the map by what the initial pose's yaw may be off (3 sigmas).
   bool bounded(const MiniGraphResult& aligned, const std::vector<SE3>& poses, double gate_m) const {
+    const double max_turn = stored_.empty() ? std::max(max_turn_deg_ * M_PI / 180.0, 3.0 * propagation_.initial_sigma_yaw_rad)
+                                            : max_turn_deg_ * M_PI / 180.0;
     for (const CorrectedTarget& target : aligned.targets) {
       const SE3& before = poses[target.keyframe];
       if ((target.target.translation() - before.translation()).norm() > gate_m) return false;
       const double turn = std::abs(std::remainder(yawOf(target.target.quaternion()) - yawOf(before.quaternion()), 2 * M_PI));
-      if (turn > max_turn_deg_ * M_PI / 180.0) return false;
+      if (turn > max_turn) return false;
     }
     return true;
   }

@@ -25,12 +25,20 @@ namespace {
 // trade their distances.
 constexpr double kGaugeSigmaHeld_m = 0.01;    // along it and vertically
 
-// {yaw, translation} sigmas the relative chain from the last placed keyframe before `oldest` (an
-// earlier correction, else the map's first keyframe) accumulates up to it: that chain, marginalized.
-std::pair<double, double> chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const RelativeEdgeSigmas& sigmas) {
+struct ChainSigmas {
+  double yaw = 0.0, translation = 0.0;                 // the relative chain's drift, marginalized
+  double anchor_yaw = 0.0, anchor_translation = 0.0;   // the plan anchor's own, when the chain starts there
+  double totalYaw() const { return std::hypot(yaw, anchor_yaw); }
+  double totalTranslation() const { return std::hypot(translation, anchor_translation); }
+};
+
+// How firmly `oldest` is placed: by the last placed keyframe before it (an earlier correction, else the
+// map's first keyframe with the plan anchor's own uncertainty) and the relative chain from there.
+ChainSigmas chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const RelativeEdgeSigmas& sigmas) {
   std::size_t from = 0;
+  bool from_anchor = true;
   for (std::size_t k : p.corrected) {
-    if (k < oldest) from = std::max(from, k);
+    if (k < oldest) from = std::max(from, k), from_anchor = false;
   }
   double yaw2 = 0.0, translation2 = 0.0;
   for (std::size_t k = from; k < oldest; ++k) {
@@ -38,27 +46,31 @@ std::pair<double, double> chainSigmas(const MiniGraphProblem& p, std::size_t old
     yaw2 += yaw * yaw;
     translation2 += translation * translation;
   }
-  return {std::sqrt(yaw2), std::sqrt(translation2)};
+  ChainSigmas chain{std::sqrt(yaw2), std::sqrt(translation2)};
+  if (from_anchor) chain.anchor_yaw = p.anchor_sigma_yaw_rad, chain.anchor_translation = p.anchor_sigma_m;
+  return chain;
 }
 
 // The factor by which a model sigma must grow so that `offset` is `sigmas` times the combined sigma of
-// the model and the plan (1 when it already is within that).
-double inflation(double offset, double sigmas, double model_sigma, double plan_sigma) {
+// the model and the fixed parts (the plan's tolerance, the anchor's uncertainty); 1 when it already is.
+double inflation(double offset, double sigmas, double model_sigma, double fixed_sigma) {
   if (sigmas <= 0.0 || model_sigma <= 0.0) return 1.0;
-  const double needed2 = std::pow(offset / sigmas, 2) - plan_sigma * plan_sigma;
+  const double needed2 = std::pow(offset / sigmas, 2) - fixed_sigma * fixed_sigma;
   return needed2 > model_sigma * model_sigma ? std::sqrt(needed2) / model_sigma : 1.0;
 }
 
 // The drift model scaled to what this wall says: its offset across the face and its turn against the
-// chain's sigmas from the last placed keyframe up to the first observer.
+// chain's sigmas from the last placed keyframe up to the first observer. What the anchor's uncertainty
+// explains is not drift: an initial pose known to be off moves the window rigidly.
 RelativeEdgeSigmas driftModelFor(const MiniGraphProblem& p, std::size_t first_observer, double sigma_angle,
                                  const MiniGraphParams& params) {
   RelativeEdgeSigmas model = params.relative;
-  const auto [chain_yaw, chain_translation] = chainSigmas(p, first_observer, model);
+  const ChainSigmas chain = chainSigmas(p, first_observer, model);
   const double offset = p.plan.signedDistance(p.detected_centre);
   const double turn = std::remainder(p.detected.azimuth - p.plan.azimuth, 2 * M_PI);
-  const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain_yaw, sigma_angle);
-  const double translation_scale = inflation(offset, params.drift_inflation_sigmas, chain_translation, p.plan_tolerance_m);
+  const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain.yaw, std::hypot(sigma_angle, chain.anchor_yaw));
+  const double translation_scale = inflation(offset, params.drift_inflation_sigmas, chain.translation,
+                                             std::hypot(p.plan_tolerance_m, chain.anchor_translation));
   model.yaw_rad *= yaw_scale, model.yaw_per_m *= yaw_scale, model.yaw_per_rad *= yaw_scale;
   model.translation_m *= translation_scale, model.translation_per_m *= translation_scale;
   return model;
@@ -139,18 +151,19 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
     graph.emplace<Relative4DofFactor>(X(i), X(j), Relative4DofFactor::relativeOf(p.poses[i], p.poses[j]), sigma_yaw,
                                       sigma_translation);
   }
-  // The map's first keyframe is the plan anchor (the initial pose) until a correction exists: the gauge.
+  // The map's first keyframe is the plan anchor (the initial pose) until a correction exists: the gauge,
+  // fixed when the anchor is exact.
   const std::size_t oldest = free.front();
-  if (oldest == 0 && !p.earlier_correction) {
+  if (oldest == 0 && !p.earlier_correction && p.anchor_sigma_m <= 0.0 && p.anchor_sigma_yaw_rad <= 0.0) {
     graph.fix(X(0));
   } else {
     const Eigen::Vector3d n = p.plan.normal();
     const std::vector<Eigen::Vector3d> held{Eigen::Vector3d(-n.y(), n.x(), 0.0), Eigen::Vector3d::UnitZ()};
-    const auto [sigma_yaw, sigma_across] = chainSigmas(p, oldest, model);
+    const ChainSigmas chain = chainSigmas(p, oldest, model);
     const double floor = model.translation_m;  // an oldest keyframe right after its reference
-    const double tau = 1.0 / std::pow(std::max(sigma_across, floor), 2);
+    const double tau = 1.0 / std::pow(std::max(chain.totalTranslation(), floor), 2);
     const PlanPriorWeights gauge{std::max(1.0 / (kGaugeSigmaHeld_m * kGaugeSigmaHeld_m) - tau, 0.0), tau,
-                                 1.0 / std::pow(std::max(sigma_yaw, model.yaw_rad), 2)};
+                                 1.0 / std::pow(std::max(chain.totalYaw(), model.yaw_rad), 2)};
     graph.emplace<PlanPriorFactor>(X(oldest), p.poses[oldest], held, gauge);
   }
 

@@ -5,12 +5,12 @@
 // by a plane_projection edge against the measurement it stored when it observed the wall, and the
 // window's keyframes to each other by relative_4dof edges (temporal chain and covisibility) that keep
 // the local shape. Free keyframes: the observers, the temporal gap between them and their covisibility
-// neighbours, capped at the most recent `max_window`. The map's first keyframe (the plan anchor) is the
-// gauge while no earlier plan correction exists and it is in the window; otherwise the window's oldest
-// keyframe is held along the wall and vertically (one wall fixes just yaw and the across-wall position),
-// and across it and in yaw as firmly as the relative edges from the last placed keyframe before it (the
-// first keyframe or an earlier correction) would hold it: the drift the chain between them allows. The result is corrected keyframe targets with the wall's normal, not pose
-// edits: Step 2 propagates them.
+// neighbours, capped at the most recent `max_window`. The window's oldest keyframe is held along the
+// wall and vertically (one wall fixes just yaw and the across-wall position), and across it and in yaw
+// as firmly as the last placed keyframe before it (an earlier correction, else the plan anchor with its
+// own uncertainty) and the relative edges from there would hold it: the drift the chain between them
+// allows. An exact anchor in the window before any correction is the gauge, fixed. The result is
+// corrected keyframe targets with the wall's normal, not pose edits: Step 2 propagates them.
 #include <set>
 #include <utility>
 #include <vector>
@@ -59,6 +59,10 @@ struct MiniGraphProblem {
   double plan_tolerance_m = 1e-3;      // how far W_plan may be built off its planned line
   std::vector<std::pair<std::size_t, std::size_t>> covisibility;  // keyframe pairs sharing map points
   bool earlier_correction = false;     // a previous association already anchored the map to the plan
+  // How far the plan anchor (the initial pose: the map's first keyframe) may be off, until a correction
+  // places that keyframe: the chain from it starts this uncertain. 0 = exact (the first keyframe is fixed).
+  double anchor_sigma_m = 0.0;
+  double anchor_sigma_yaw_rad = 0.0;
   std::vector<std::size_t> corrected;  // keyframes an earlier correction placed (any order)
   std::set<std::size_t> seams;         // first keyframes after a map merge
 };

@@ -43,11 +43,15 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
   for (const auto& [a, b] : p.covisibility) check(a, "covisibility"), check(b, "covisibility");
   const Eigen::Vector3d axis = p.fresh.front().wall_normal;
 
-  // Anchor: the latest previous correction before the fresh span on the same axis.
-  std::size_t start = fresh_begin;
+  // Anchor: the latest previous correction before the fresh span on the same axis. Without one, and with
+  // an initial pose known to be off, the plan anchor itself: the error to absorb is the start's.
+  const bool from_start = params.initialPoseUncertain() && p.anchor.has_value();
+  std::size_t start = from_start ? 0 : fresh_begin;
+  bool anchored = false;
   for (const StoredCorrection& c : p.previous) {
     if (c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot)) {
-      start = start == fresh_begin ? c.keyframe : std::max(start, c.keyframe);
+      start = anchored ? std::max(start, c.keyframe) : c.keyframe;
+      anchored = true;
     }
   }
   std::size_t begin = start > params.backward_keyframes ? start - params.backward_keyframes : 0;
@@ -67,11 +71,12 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
   FactorGraph graph;
   const std::size_t first = begin > 0 ? begin - 1 : 0;  // the fixed boundary keyframe (or the gauge)
   for (std::size_t k = first; k < n; ++k) values.insertPose(X(k), p.poses[k], /*four_dof=*/true);
-  if (begin > 0 || p.previous.empty()) {
+  if (begin > 0 || !p.anchor || (p.previous.empty() && !params.initialPoseUncertain())) {
     graph.fix(X(first));
-  } else if (p.anchor) {
-    const double information = 1.0 / (params.anchor_sigma_m * params.anchor_sigma_m);
-    const PlanPriorWeights anchor{0.0, information, 1.0 / (params.anchor_sigma_yaw_rad * params.anchor_sigma_yaw_rad)};
+  } else {
+    const double sigma_m = std::max(params.anchor_sigma_m, params.initial_sigma_m);
+    const double sigma_yaw = std::max(params.anchor_sigma_yaw_rad, params.initial_sigma_yaw_rad);
+    const PlanPriorWeights anchor{0.0, 1.0 / (sigma_m * sigma_m), 1.0 / (sigma_yaw * sigma_yaw)};
     graph.emplace<PlanPriorFactor>(X(0), *p.anchor, std::vector<Eigen::Vector3d>{}, anchor);
   }
   const RelativeEdgeSigmas model = p.relative.value_or(params.relative);

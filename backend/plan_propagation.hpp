@@ -8,7 +8,9 @@
 // from it until it holds enough same-axis previous priors (or reaches the map's start), so the old
 // correction supports the update over several keyframes rather than one. The keyframe before the window
 // is held fixed, so the trajectory stays continuous there; when the window reaches the map's first
-// keyframe and no correction exists yet, that keyframe (the plan anchor) is the gauge.
+// keyframe and no correction exists yet, that keyframe (the plan anchor) is the gauge, unless the initial
+// pose is known to be off (initial_sigma_*): then a first correction on an axis spreads over the whole
+// chain from the start, whose keyframe is held at the anchor only as firmly as that pose is known.
 #include <optional>
 #include <set>
 #include <utility>
@@ -38,6 +40,11 @@ struct PropagationParams {
   // start of the trajectory; an initial pose known to be off is given larger sigmas.
   double anchor_sigma_m = 0.05;
   double anchor_sigma_yaw_rad = 0.01;
+  // How far the initial pose (init_pose.tum) may be off; 0 = exact, as the Localization task gives it.
+  // Set by the plan module's initial_pose_sigma.
+  double initial_sigma_m = 0.0;
+  double initial_sigma_yaw_rad = 0.0;
+  bool initialPoseUncertain() const { return initial_sigma_m > 0.0 || initial_sigma_yaw_rad > 0.0; }
 
   // Keys as the fields; prior {s, tau, lambda_r}.
   static PropagationParams fromConfig(const ConfigNode& node);

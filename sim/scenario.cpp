@@ -190,6 +190,8 @@ Scenario loadScenario(const std::string& path) {
   const ConfigNode init_error = root.child("init_pose_error", true);
   s.init_pose_error.xy_sigma_m = init_error.getInRange("xy_sigma_m", 0.0, 0.0, 10.0);
   s.init_pose_error.yaw_sigma_deg = init_error.getInRange("yaw_sigma_deg", 0.0, 0.0, 90.0);
+  s.init_pose_error.xy_m = init_error.getInRange("xy_m", 0.0, 0.0, 100.0);
+  s.init_pose_error.yaw_deg = init_error.getInRange("yaw_deg", 0.0, 0.0, 180.0);
   s.init_pose_time_offset_s = root.getInRange("init_pose_time_offset_s", s.init_pose_time_offset_s, 0.0, 1e4);
   readFaults(root.child("faults", true), &s.faults);
   config.rejectUnusedKeys();

@@ -115,6 +115,9 @@ struct FaultParams {
 struct InitPoseError {
   double xy_sigma_m = 0.0;
   double yaw_sigma_deg = 0.0;
+  // An error of exactly this size on top, in a seeded random direction and sign: "off by 0.5 m and 5 deg".
+  double xy_m = 0.0;
+  double yaw_deg = 0.0;
 };
 
 struct Scenario {

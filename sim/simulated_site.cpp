@@ -112,8 +112,15 @@ void buildMotion(const Scenario& s, SimulatedSite* site) {
   const auto it = std::lower_bound(site->frame_times.begin(), site->frame_times.end(), t_init - 1e-6);
   const double t_frame = it == site->frame_times.end() ? site->frame_times.back() : *it;
   SE3 pose = site->cameraPose(0, t_frame);
-  const double dyaw = s.init_pose_error.yaw_sigma_deg * M_PI / 180.0 * normal(rng);
-  const Eigen::Vector3d dxy(s.init_pose_error.xy_sigma_m * normal(rng), s.init_pose_error.xy_sigma_m * normal(rng), 0);
+  const InitPoseError& error = s.init_pose_error;
+  double dyaw = error.yaw_sigma_deg * M_PI / 180.0 * normal(rng);
+  Eigen::Vector3d dxy(error.xy_sigma_m * normal(rng), error.xy_sigma_m * normal(rng), 0);
+  // Drawn only when asked for, so the Gaussian errors of existing scenarios stay as they were.
+  if (error.xy_m > 0.0) {
+    const double direction = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    dxy += error.xy_m * Eigen::Vector3d(std::cos(direction), std::sin(direction), 0.0);
+  }
+  if (error.yaw_deg > 0.0) dyaw += (std::bernoulli_distribution(0.5)(rng) ? 1.0 : -1.0) * error.yaw_deg * M_PI / 180.0;
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(dyaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   site->init_pose = {t_frame, SE3(Rz * pose.rotation(), pose.translation() + dxy)};
 }

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/config/config.hpp"
+#include "core/geometry/pose4dof.hpp"
 #include "core/pipeline/messages.hpp"
 #include "core/pipeline/module.hpp"
 #include "core/pipeline/plan_correction_deltas.hpp"
@@ -32,6 +33,11 @@ SE3 truePose(int k) { return SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1.
 SE3 driftedPose(int k) {
   return SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.3 * k / (kKeyframes - 1), 0.0)) * truePose(k);
 }
+// No drift, but the initial pose was turned 4 deg about the first keyframe: the whole estimate is.
+const SE3 kInitialTurn = SE3(Eigen::Matrix3d::Identity(), truePose(0).translation()) *
+                         SE3(Eigen::Matrix3d(Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ())), Eigen::Vector3d::Zero()) *
+                         SE3(Eigen::Matrix3d::Identity(), -truePose(0).translation());
+SE3 turnedPose(int k) { return kInitialTurn * truePose(k); }
 
 class PlanIntegrationModuleTest : public ::testing::Test {
  protected:
@@ -58,7 +64,8 @@ class PlanIntegrationModuleTest : public ::testing::Test {
 
   // Keyframe views of the drifted walk, each with every keyframe so far and its two predecessors as
   // covisible; anchored unless `anchored` is false, its scale settled unless `settled` is false.
-  void walk(Module& module, Collector& out, bool anchored = true, bool settled = true) {
+  void walk(Module& module, Collector& out, bool anchored = true, bool settled = true,
+            SE3 (*estimate)(int) = driftedPose) {
     for (int k = 0; k < kKeyframes; ++k) {
       auto view = std::make_shared<MapViewMessage>();
       view->t = 0.5 * k;
@@ -66,8 +73,8 @@ class PlanIntegrationModuleTest : public ::testing::Test {
       view->inertial = true;
       view->scale_settled = settled;
       view->keyframe = static_cast<std::uint64_t>(k);
-      view->T_world_imu = view->T_world_keyframe = driftedPose(k);
-      for (int j = 0; j <= k; ++j) view->keyframe_poses.emplace_back(j, driftedPose(j));
+      view->T_world_imu = view->T_world_keyframe = estimate(k);
+      for (int j = 0; j <= k; ++j) view->keyframe_poses.emplace_back(j, estimate(j));
       for (int j = std::max(0, k - 2); j < k; ++j) view->covisible.push_back(static_cast<std::uint64_t>(j));
       if (anchored) view->T_plan_world = SE3();
       module.process("map_view", view, out);
@@ -92,6 +99,19 @@ class PlanIntegrationModuleTest : public ::testing::Test {
       wall.measurements.push_back({static_cast<std::uint64_t>(k), Eigen::Vector3d::UnitY(), kWallY - truePose(k).translation().y()});
     }
     walls->walls.push_back(wall);
+    return walls;
+  }
+
+  // The south wall as the turned estimate has it.
+  std::shared_ptr<WallsMessage> southWallTurned() const {
+    auto walls = southWall();
+    ConfirmedWall& wall = walls->walls.front();
+    const Eigen::Vector3d p0 = kInitialTurn * Eigen::Vector3d(wall.p0.x(), kWallY, 0.0);
+    const Eigen::Vector3d p1 = kInitialTurn * Eigen::Vector3d(wall.p1.x(), kWallY, 0.0);
+    wall.normal = kInitialTurn.rotation() * Eigen::Vector3d::UnitY();
+    wall.distance = wall.normal.dot(p0);
+    wall.p0 = p0.head<2>();
+    wall.p1 = p1.head<2>();
     return walls;
   }
 
@@ -206,9 +226,40 @@ TEST_F(PlanIntegrationModuleTest, WithoutPropagationOnlyTheTargetsAreWrittenBack
   EXPECT_EQ(correction.keyframes.size(), correction.priors.size());
 }
 
+// Taken as exact, the initial pose turned 4 deg makes every match ask for more than max_turn_deg (2):
+// nothing is committed. Known to be off by 5 deg, the first match may turn the map by 3 sigmas, and the
+// keyframes come back onto the wall, the first one too.
+TEST_F(PlanIntegrationModuleTest, AnInitialPoseKnownToBeOffLetsTheFirstMatchTurnTheMap) {
+  {
+    std::unique_ptr<Module> module = make();
+    Collector out;
+    walk(*module, out, true, true, turnedPose);
+    module->process("walls", southWallTurned(), out);
+    EXPECT_TRUE(out.sent["plan_correction"].empty());
+    EXPECT_EQ(module->report()["associations"]["correction_too_large"], 1);
+  }
+  std::unique_ptr<Module> module = make("{initial_pose_sigma: {xy_m: 0.5, yaw_deg: 5}}");
+  Collector out;
+  walk(*module, out, true, true, turnedPose);
+  module->process("walls", southWallTurned(), out);
+  ASSERT_EQ(out.sent["plan_correction"].size(), 1u);
+  const auto& correction = static_cast<const PlanCorrectionMessage&>(*out.sent["plan_correction"].front());
+  std::vector<std::uint64_t> ids;
+  for (int k = 0; k < kKeyframes; ++k) ids.push_back(static_cast<std::uint64_t>(k));
+  const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, ids);
+  for (int k : {0, 15, 22, kKeyframes - 1}) {
+    ASSERT_TRUE(deltas.count(k)) << "keyframe " << k << " not moved";
+    const SE3 corrected = deltas.at(k) * turnedPose(k);
+    EXPECT_LT(std::abs(corrected.translation().y() - truePose(k).translation().y()), 0.05) << "keyframe " << k;
+    EXPECT_NEAR(yawOf(corrected.rotation()), 0.0, 0.5 * M_PI / 180.0) << "keyframe " << k;
+  }
+}
+
 TEST_F(PlanIntegrationModuleTest, BadParametersAreErrors) {
   EXPECT_THROW(make("{plan: /etc/floorplan.png}"), Error);
   EXPECT_THROW(make("{min_observers: 0}"), Error);
+  EXPECT_THROW(make("{initial_pose_sigma: {yaw_deg: 100}}"), Error);
+  EXPECT_THROW(make("{initial_pose_sigma: {xy_m: -1}}"), Error);
 }
 
 }  // namespace

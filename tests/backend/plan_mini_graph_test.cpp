@@ -21,22 +21,27 @@ SE3 driftedPose(int k) {
   return applyCorrection(Pose4Dof{0.03 + 0.0005 * k, Eigen::Vector3d(0.2, 0.25, 0.0)}, truePose(k));
 }
 
-MiniGraphProblem problem(bool earlier_correction) {
-  MiniGraphProblem p;
-  for (int k = 0; k < kKeyframes; ++k) p.poses.push_back(driftedPose(k));
-  // Keyframes 20-35 saw the wall; each stored it in its own frame as it truly was.
-  for (int k = 20; k <= 35; ++k) {
+// Keyframes `first`..`last` saw the wall, each storing it in its own frame as it truly was; the map's W_s
+// is the wall as the ninth of them places it through its estimated pose.
+void observeWall(MiniGraphProblem& p, int first, int last) {
+  p.observations.clear();
+  for (int k = first; k <= last; ++k) {
     const SE3 T = truePose(k);
     const Eigen::Vector3d n_w = kPlanWall.normal();
     p.observations.push_back({static_cast<std::size_t>(k), T.rotation().transpose() * n_w,
                               kPlanWall.distance - n_w.dot(T.translation())});
   }
-  // The map's W_s: the wall as keyframe 28 places it through its drifted pose.
   const WallObservationOf& o = p.observations[8];
   const SE3& T = p.poses[o.keyframe];
   const Eigen::Vector3d n_w = T.rotation() * o.normal_body;
   p.detected_centre = T.translation() + n_w * (-o.distance_body);
   p.detected = VerticalPlane::throughPoint(n_w, p.detected_centre);
+}
+
+MiniGraphProblem problem(bool earlier_correction) {
+  MiniGraphProblem p;
+  for (int k = 0; k < kKeyframes; ++k) p.poses.push_back(driftedPose(k));
+  observeWall(p, 20, 35);  // W_s through keyframe 28
   p.detected_length_m = 7.5;  // keyframes 20-35, 0.5 m apart
   p.plan_tolerance_m = 0.02;
   for (int k = 0; k + 2 < kKeyframes; ++k) p.covisibility.push_back({static_cast<std::size_t>(k), static_cast<std::size_t>(k + 2)});
@@ -109,6 +114,35 @@ TEST(PlanMiniGraph, AFaceBuiltOffItsLineWithinTheToleranceMovesTheKeyframesLittl
   const int mid = 10;  // keyframe 28, mid-wall
   const int k = static_cast<int>(r.targets[mid].keyframe);
   EXPECT_GT(acrossWallError(rigid.targets[mid].target, k), acrossWallError(r.targets[mid].target, k) + 0.01);
+}
+
+// The initial pose was off by 5 deg and 0.5 m, and the estimate has not drifted since: the whole map is
+// off rigidly. Keyframes 0-15 saw the wall, so the window holds the first keyframe. An exact anchor keeps
+// that keyframe where it was and the graph can only bend the chain from it; one known to be off by 5 deg
+// and 0.5 m lets the wall turn and shift the start with the rest.
+TEST(PlanMiniGraph, AnInitialPoseKnownToBeOffLetsTheFirstWallTurnTheStartToo) {
+  MiniGraphProblem p = problem(false);
+  const Pose4Dof initial_error{0.087, Eigen::Vector3d(0.3, 0.4, 0.0)};
+  for (int k = 0; k < kKeyframes; ++k) p.poses[k] = applyCorrection(initial_error, truePose(k));
+  observeWall(p, 0, 15);
+  const auto worstObserver = [&](const MiniGraphResult& r) {
+    double worst = 0.0;
+    for (const CorrectedTarget& t : r.targets) {
+      if (t.keyframe <= 15) worst = std::max(worst, acrossWallError(t.target, static_cast<int>(t.keyframe)));
+    }
+    return worst;
+  };
+  const MiniGraphResult exact = alignToPlan(p, MiniGraphParams{});
+  ASSERT_EQ(exact.targets.front().keyframe, 0u);
+  EXPECT_LT((exact.targets.front().target.translation() - p.poses[0].translation()).norm(), 1e-9);  // fixed
+  p.anchor_sigma_m = 0.5;
+  p.anchor_sigma_yaw_rad = 0.0873;
+  const MiniGraphResult uncertain = alignToPlan(p, MiniGraphParams{});
+  EXPECT_LT(worstObserver(uncertain), 0.03);
+  EXPECT_GT(worstObserver(exact), 0.1);
+  for (const CorrectedTarget& t : uncertain.targets) {
+    if (t.keyframe <= 15) EXPECT_NEAR(yawOf(t.target.rotation()), 0.0, 0.005) << "keyframe " << t.keyframe;
+  }
 }
 
 TEST(PlanMiniGraph, TheWindowIsCappedToTheMostRecentKeyframes) {

@@ -65,6 +65,26 @@ TEST(PlanPropagation, WithoutEarlierCorrectionsTheWindowStartsBeforeTheFreshSpan
   for (int k = 40; k <= 50; ++k) EXPECT_LT(across(r.poses[k], k), 0.03) << k;
 }
 
+// The initial pose was 0.3 m off across the wall and the estimate has not drifted since. Known to be off,
+// it lets a first correction on an axis move the whole chain from the start, the first keyframe held at
+// the plan anchor only as firmly as that pose is known; taken as exact, the start stays and the chain
+// before the fresh span bends against a fixed keyframe.
+TEST(PlanPropagation, AFirstCorrectionOnAnAxisMovesAnUncertainInitialPose) {
+  PropagationParams params;
+  params.backward_keyframes = 10;
+  PropagationProblem p = problem({});
+  for (int k = 0; k < kKeyframes; ++k) p.poses[k] = SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.3, 0.0)) * truePose(k);
+  p.anchor = p.poses[0];
+  const PropagationResult exact = propagateCorrection(p, params);
+  EXPECT_EQ(exact.window_begin, 30u);
+  EXPECT_GT(across(exact.poses[0], 0), 0.29);
+  params.initial_sigma_m = 0.5;
+  params.initial_sigma_yaw_rad = 0.0873;
+  const PropagationResult uncertain = propagateCorrection(p, params);
+  EXPECT_EQ(uncertain.window_begin, 0u);
+  for (int k = 0; k < kKeyframes; ++k) EXPECT_LT(across(uncertain.poses[k], k), 0.03) << k;
+}
+
 TEST(PlanPropagation, BadProblemsAreErrors) {
   PropagationProblem p = problem({});
   p.fresh.clear();

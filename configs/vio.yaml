@@ -19,11 +19,11 @@ modules:
         extractor: {features_per_camera: 1000}
         # Ours: at 30 Hz the two-view test passes at the first frame with just enough parallax, with
         # ~60 points that tracking loses within frames; 100 waits for a map that holds.
-        # The "full" initialization as far as it is built: the gyro-aided two-view (rotation from the gyro,
-        # two-point RANSAC on the translation). Not followed by the standard five-point one, as the paper
-        # orders them: on a start turning in place that one read the turn as a translation and built a
-        # wrong map (APE 3D 11.8 m; configs/ablations/gyro_then_standard.yaml,
-        # benchmarks/results/robustness.md). The cross-camera seeding is not built yet.
+        # The "full" initialization: the cross-camera metric seeding, then the gyro-aided two-view
+        # (rotation from the gyro, two-point RANSAC on the translation). Not followed by the standard
+        # five-point one, as the paper orders them: on a start turning in place that one read the turn as a
+        # translation and built a wrong map (APE 3D 11.8 m; configs/ablations/gyro_then_standard.yaml,
+        # benchmarks/results/robustness.md).
         initializer: {camera: 0, two_view: {min_triangulated: 100}, strategies: [cross_camera_seed, gyro_two_view]}
   - name: trajectory
     type: trajectory_sink

@@ -141,7 +141,8 @@ TEST(PlanMiniGraph, AnInitialPoseKnownToBeOffLetsTheFirstWallTurnTheStartToo) {
   EXPECT_LT(worstObserver(uncertain), 0.03);
   EXPECT_GT(worstObserver(exact), 0.1);
   for (const CorrectedTarget& t : uncertain.targets) {
-    if (t.keyframe <= 15) EXPECT_NEAR(yawOf(t.target.rotation()), 0.0, 0.005) << "keyframe " << t.keyframe;
+    if (t.keyframe > 15) continue;  // the observers
+    EXPECT_NEAR(yawOf(t.target.rotation()), 0.0, 0.005) << "keyframe " << t.keyframe;
   }
 }
 

@@ -108,7 +108,8 @@ TEST(KeyFrameCulling, BeforeTheImuOnlyShortLinksAndNothingInSmallMaps) {
   Scene s(30, 12);
   cullRedundantKeyFrames(s.map, s.keyframes.back(), {false, false}, {});
   for (const auto& [id, kf] : s.map.keyFrames()) {
-    if (kf.previous) EXPECT_LT(kf.t - s.map.keyFrame(*kf.previous).t, 0.5 + 1e-9) << id;
+    if (!kf.previous) continue;
+    EXPECT_LT(kf.t - s.map.keyFrame(*kf.previous).t, 0.5 + 1e-9) << id;
   }
   EXPECT_LT(s.map.keyFrames().size(), 30u);
 }

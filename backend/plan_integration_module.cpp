@@ -233,8 +233,8 @@ class PlanIntegrationModule : public Module {
     problem.detected_length_m = std::max((detected.p1 - detected.p0).norm(), 0.1);
     problem.plan_tolerance_m = plan_tolerance_m_[static_cast<int>(face.wall_class)];
     problem.earlier_correction = !stored_.empty();
-    problem.anchor_sigma_m = propagation_.initial_sigma_m;
-    problem.anchor_sigma_yaw_rad = propagation_.initial_sigma_yaw_rad;
+    problem.initial_sigma_m = propagation_.initial_sigma_m;
+    problem.initial_sigma_yaw_rad = propagation_.initial_sigma_yaw_rad;
     for (const auto& [id, unused] : stored_) {
       if (index.count(id)) problem.corrected.push_back(index[id]);
     }

@@ -27,9 +27,9 @@ constexpr double kGaugeSigmaHeld_m = 0.01;    // along it and vertically
 
 struct ChainSigmas {
   double yaw = 0.0, translation = 0.0;                 // the relative chain's drift, marginalized
-  double anchor_yaw = 0.0, anchor_translation = 0.0;   // the plan anchor's own, when the chain starts there
-  double totalYaw() const { return std::hypot(yaw, anchor_yaw); }
-  double totalTranslation() const { return std::hypot(translation, anchor_translation); }
+  double initial_yaw = 0.0, initial_translation = 0.0; // the initial pose's own, when the chain starts there
+  double totalYaw() const { return std::hypot(yaw, initial_yaw); }
+  double totalTranslation() const { return std::hypot(translation, initial_translation); }
 };
 
 // How firmly `oldest` is placed: by the last placed keyframe before it (an earlier correction, else the
@@ -47,7 +47,7 @@ ChainSigmas chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const Rel
     translation2 += translation * translation;
   }
   ChainSigmas chain{std::sqrt(yaw2), std::sqrt(translation2)};
-  if (from_anchor) chain.anchor_yaw = p.anchor_sigma_yaw_rad, chain.anchor_translation = p.anchor_sigma_m;
+  if (from_anchor) chain.initial_yaw = p.initial_sigma_yaw_rad, chain.initial_translation = p.initial_sigma_m;
   return chain;
 }
 
@@ -68,9 +68,9 @@ RelativeEdgeSigmas driftModelFor(const MiniGraphProblem& p, std::size_t first_ob
   const ChainSigmas chain = chainSigmas(p, first_observer, model);
   const double offset = p.plan.signedDistance(p.detected_centre);
   const double turn = std::remainder(p.detected.azimuth - p.plan.azimuth, 2 * M_PI);
-  const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain.yaw, std::hypot(sigma_angle, chain.anchor_yaw));
+  const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain.yaw, std::hypot(sigma_angle, chain.initial_yaw));
   const double translation_scale = inflation(offset, params.drift_inflation_sigmas, chain.translation,
-                                             std::hypot(p.plan_tolerance_m, chain.anchor_translation));
+                                             std::hypot(p.plan_tolerance_m, chain.initial_translation));
   model.yaw_rad *= yaw_scale, model.yaw_per_m *= yaw_scale, model.yaw_per_rad *= yaw_scale;
   model.translation_m *= translation_scale, model.translation_per_m *= translation_scale;
   return model;
@@ -154,7 +154,7 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   // The map's first keyframe is the plan anchor (the initial pose) until a correction exists: the gauge,
   // fixed when the anchor is exact.
   const std::size_t oldest = free.front();
-  if (oldest == 0 && !p.earlier_correction && p.anchor_sigma_m <= 0.0 && p.anchor_sigma_yaw_rad <= 0.0) {
+  if (oldest == 0 && !p.earlier_correction && p.initial_sigma_m <= 0.0 && p.initial_sigma_yaw_rad <= 0.0) {
     graph.fix(X(0));
   } else {
     const Eigen::Vector3d n = p.plan.normal();

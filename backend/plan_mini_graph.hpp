@@ -61,8 +61,8 @@ struct MiniGraphProblem {
   bool earlier_correction = false;     // a previous association already anchored the map to the plan
   // How far the plan anchor (the initial pose: the map's first keyframe) may be off, until a correction
   // places that keyframe: the chain from it starts this uncertain. 0 = exact (the first keyframe is fixed).
-  double anchor_sigma_m = 0.0;
-  double anchor_sigma_yaw_rad = 0.0;
+  double initial_sigma_m = 0.0;
+  double initial_sigma_yaw_rad = 0.0;
   std::vector<std::size_t> corrected;  // keyframes an earlier correction placed (any order)
   std::set<std::size_t> seams;         // first keyframes after a map merge
 };

@@ -45,15 +45,14 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
 
   // Anchor: the latest previous correction before the fresh span on the same axis. Without one, and with
   // an initial pose known to be off, the plan anchor itself: the error to absorb is the start's.
-  const bool from_start = params.initialPoseUncertain() && p.anchor.has_value();
-  std::size_t start = from_start ? 0 : fresh_begin;
-  bool anchored = false;
+  std::optional<std::size_t> latest;
   for (const StoredCorrection& c : p.previous) {
     if (c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot)) {
-      start = anchored ? std::max(start, c.keyframe) : c.keyframe;
-      anchored = true;
+      latest = std::max(latest.value_or(0), c.keyframe);
     }
   }
+  const bool from_start = params.initialPoseUncertain() && p.anchor.has_value();
+  const std::size_t start = latest.value_or(from_start ? 0 : fresh_begin);
   std::size_t begin = start > params.backward_keyframes ? start - params.backward_keyframes : 0;
   const auto sameAxisPriorsFrom = [&](std::size_t from) {
     int count = 0;

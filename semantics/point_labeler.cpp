@@ -25,10 +25,13 @@ PointLabelState PointLabeler::merge(const PointLabelState& kept, const PointLabe
   PointLabelState joined = kept;
   joined.observations = kept.observations + merged.observations;
   joined.counter = std::clamp(kept.counter + merged.counter, -params_.saturation, params_.saturation);
-  if (!params_.hysteresis) return joined;
-  if (joined.counter >= params_.flip_margin) joined.wall = true;
-  if (joined.counter <= -params_.flip_margin) joined.wall = false;
+  if (params_.hysteresis) flip(&joined);
   return joined;
+}
+
+void PointLabeler::flip(PointLabelState* state) const {
+  if (state->counter >= params_.flip_margin) state->wall = true;
+  if (state->counter <= -params_.flip_margin) state->wall = false;
 }
 
 bool PointLabeler::observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
@@ -49,8 +52,7 @@ bool PointLabeler::observe(SemanticClass label, const Eigen::Vector3d& point_w, 
     return true;
   }
   state->counter = std::clamp(state->counter + (wall ? 1 : -1), -params_.saturation, params_.saturation);
-  if (state->counter >= params_.flip_margin) state->wall = true;
-  if (state->counter <= -params_.flip_margin) state->wall = false;
+  flip(state);
   return true;
 }
 

@@ -53,6 +53,9 @@ class PointLabeler {
   const PointLabelerParams& params() const { return params_; }
 
  private:
+  // The label from the counter: wall from +flip_margin, non-wall from -flip_margin, unchanged between.
+  void flip(PointLabelState* state) const;
+
   PointLabelerParams params_;
 };
 

@@ -135,8 +135,8 @@ TEST(PlanMiniGraph, AnInitialPoseKnownToBeOffLetsTheFirstWallTurnTheStartToo) {
   const MiniGraphResult exact = alignToPlan(p, MiniGraphParams{});
   ASSERT_EQ(exact.targets.front().keyframe, 0u);
   EXPECT_LT((exact.targets.front().target.translation() - p.poses[0].translation()).norm(), 1e-9);  // fixed
-  p.anchor_sigma_m = 0.5;
-  p.anchor_sigma_yaw_rad = 0.0873;
+  p.initial_sigma_m = 0.5;
+  p.initial_sigma_yaw_rad = 0.0873;
   const MiniGraphResult uncertain = alignToPlan(p, MiniGraphParams{});
   EXPECT_LT(worstObserver(uncertain), 0.03);
   EXPECT_GT(worstObserver(exact), 0.1);

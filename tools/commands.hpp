@@ -19,5 +19,6 @@ Command addSimulateCommand(CLI::App& app);
 Command addConvertCommand(CLI::App& app);
 Command addSubmitCommand(CLI::App& app);
 Command addAblateCommand(CLI::App& app);
+Command addVocabularyCommand(CLI::App& app);
 
 }  // namespace mvp::tools

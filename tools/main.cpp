@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
                                             mvp::tools::addEvalCommand(app), mvp::tools::addPlotCommand(app),
                                             mvp::tools::addFloorplanCommand(app),
                                             mvp::tools::addConvertCommand(app), mvp::tools::addSubmitCommand(app),
-                                            mvp::tools::addAblateCommand(app)};
+                                            mvp::tools::addAblateCommand(app), mvp::tools::addVocabularyCommand(app)};
 
   try {
     app.parse(argc, argv);

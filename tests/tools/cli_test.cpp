@@ -21,10 +21,10 @@ const std::string kConfig = std::string(MVP_SOURCE_DIR) + "/configs/dead_reckoni
 TEST(Cli, HelpListsTheSubcommands) {
   const Result result = runCli("--help");
   EXPECT_EQ(result.exit_code, 0);
-  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "ablate"}) {
+  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "ablate", "vocabulary"}) {
     EXPECT_NE(result.output.find(std::string("  ") + name), std::string::npos) << name << "\n" << result.output;
   }
-  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "convert", "submit", "ablate"}) {
+  for (const char* name : {"simulate", "run", "eval", "plot", "floorplan", "list", "convert", "submit", "ablate", "vocabulary"}) {
     EXPECT_EQ(runCli(std::string(name) + " --help").exit_code, 0) << name;
   }
 }

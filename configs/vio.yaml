@@ -25,6 +25,11 @@ modules:
         # translation and built a wrong map (APE 3D 11.8 m; configs/ablations/gyro_then_standard.yaml,
         # benchmarks/results/robustness.md).
         initializer: {camera: 0, two_view: {min_triangulated: 100}, strategies: [cross_camera_seed, gyro_two_view]}
+        # Loop closing (docs/loop-closing.md): place recognition on the shipped ORB vocabulary, verification
+        # on both fisheyes, the 4-DoF essential graph, then a full inertial BA. The essential graph alone
+        # spreads the loop's drift evenly along the path and made floor_1 worse (APE 3D 0.323 against
+        # 0.276 m open); with the BA after it 0.113 m (benchmarks/results/loops.md).
+        loop_closing: {enabled: true, global_ba: true}
   - name: trajectory
     type: trajectory_sink
     params:

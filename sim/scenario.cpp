@@ -65,6 +65,7 @@ TourParams readTour(const ConfigNode& n) {
   t.turn_in_place_every_s = n.getInRange("turn_in_place_every_s", t.turn_in_place_every_s, 0.0, 600.0);
   t.start_turn_deg = n.getInRange("start_turn_deg", t.start_turn_deg, -3600.0, 3600.0);
   t.waypoints = n.getInRange("waypoints", t.waypoints, 2, 200);
+  t.return_to_start = n.get<bool>("return_to_start", t.return_to_start);
   t.camera_height_m = n.getInRange("camera_height_m", t.camera_height_m, 0.3, 2.5);
   t.camera_pitch_deg = n.getInRange("camera_pitch_deg", t.camera_pitch_deg, -60.0, 60.0);
   t.clearance_m = n.getInRange("clearance_m", t.clearance_m, 0.2, 2.0);

@@ -37,6 +37,8 @@ struct TourParams {
   // initialization no parallax but the lever arm's); 0: the start is at rest.
   double start_turn_deg = 0.0;
   int waypoints = 8;              // random room/corridor points visited
+  // The walk ends where it started, so it revisits its first place (a loop for place recognition).
+  bool return_to_start = false;
   double camera_height_m = 1.25;
   double camera_pitch_deg = 20.0; // cam0 optical axis above the horizon (the Hilti runs: ~20 deg)
   double clearance_m = 0.5;       // minimum distance of the path from walls

@@ -166,6 +166,7 @@ std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& p
     waypoints.push_back(p);
   }
   if (waypoints.size() < 2) throw Error(plan.source, "", "the plan has too little free space for a tour");
+  if (params.return_to_start) waypoints.push_back(waypoints.front());
 
   std::vector<Eigen::Vector2d> raw;
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {

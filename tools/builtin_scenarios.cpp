@@ -1,20 +1,9 @@
 #include "tools/builtin_scenarios.hpp"
 
-#include <filesystem>
-
-namespace fs = std::filesystem;
+#include "core/io/project_file.hpp"
 
 namespace mvp::tools {
 
-std::string builtinScenarioDir() {
-  std::error_code ec;
-  if (fs::is_directory("configs/scenarios", ec)) return "configs/scenarios";
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path candidate = exe.parent_path().parent_path().parent_path() / "configs" / "scenarios";
-    if (fs::is_directory(candidate, ec)) return candidate.string();
-  }
-  return "configs/scenarios";
-}
+std::string builtinScenarioDir() { return findProjectFile("configs/scenarios"); }
 
 }  // namespace mvp::tools

@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/geometry/gravity.hpp"
+#include "core/io/project_file.hpp"
 #include "frontend/matching/projection_matcher.hpp"
 #include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/plan_correction.hpp"
@@ -58,6 +59,11 @@ VisualInertialSlam::VisualInertialSlam(const Rig& rig, const VisualInertialSlamP
     throw Error("visual-inertial slam", "", "the initializing camera " + std::to_string(params_.initializer.camera) +
                                                 " is not among the cameras used");
   }
+  if (params_.loop_closing.enabled) {
+    loop_detector_ = std::make_unique<LoopDetector>(
+        std::make_shared<const OrbVocabulary>(OrbVocabulary::load(findProjectFile(params_.loop_closing.vocabulary))),
+        params_.loop_closing.detection);
+  }
   atlas_.createMap();
   if (params_.mapping_thread) mapper_ = std::thread([this] { mappingLoop(); });
 }
@@ -96,6 +102,7 @@ RigFrame VisualInertialSlam::extract(double t, const std::vector<cv::Mat>& image
 void VisualInertialSlam::processFrame(double t, const std::vector<cv::Mat>& images) {
   rethrowMappingFailure();
   if (merge_pending_) mergeIntoLostMap();
+  if (loop_pending_) applyPendingLoop();
   if (!first_frame_t_) first_frame_t_ = t;
   std::size_t index = 0;
   {
@@ -182,6 +189,7 @@ void VisualInertialSlam::mappingLoop() {
 void VisualInertialSlam::waitForMapping() {
   drainMappingQueue();
   if (merge_pending_) mergeIntoLostMap();
+  if (loop_pending_) applyPendingLoop();
 }
 
 void VisualInertialSlam::drainMappingQueue() {
@@ -659,6 +667,7 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
     ++refinements_done_;
   }
   if (params_.cull_keyframes) cullKeyFrames(map, keyframe);
+  if (loop_detector_) detectLoop(map, keyframe);
 }
 
 // Frames referencing a culled keyframe move to its predecessor, keeping their world pose.
@@ -988,6 +997,7 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"maps_merged", counters_.maps_merged},
           {"merges_refused", counters_.merges_refused},
           {"merge_dead_reckoning_s", counters_.merge_gaps_s},
+          {"loop_closing", loopStatistics()},
           {"initializer", counters_.initializer},
           {"time_to_metric_scale_s", metric_scale_t_ && first_frame_t_ ? nlohmann::json(*metric_scale_t_ - *first_frame_t_)
                                                                         : nlohmann::json(nullptr)},

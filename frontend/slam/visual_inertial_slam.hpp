@@ -43,6 +43,8 @@
 #include "frontend/inertial/inertial_initializer.hpp"
 #include "frontend/initialization/cross_camera_seeding.hpp"
 #include "frontend/initialization/monocular_map_initializer.hpp"
+#include "frontend/loop/loop_correction.hpp"
+#include "frontend/loop/loop_detector.hpp"
 #include "frontend/map/atlas.hpp"
 #include "frontend/mapping/keyframe_culling.hpp"
 #include "frontend/mapping/local_bundle_adjustment.hpp"
@@ -133,6 +135,22 @@ struct VisualInertialSlamParams {
   // Dead reckoning longer than this is not trusted to place the new map (position error ~ t^3 from the
   // gyro bias): the new map then stays on its own.
   double merge_max_gap_s = 10.0;
+  // Loop closing (frontend/loop/): place recognition on the keyframes' ORB words, geometric verification,
+  // the 4-DoF essential graph and the fusion of the points mapped twice. Detected on local mapping's
+  // thread once the map is inertial, applied on tracking's at its next frame (as plan corrections are).
+  struct LoopClosing {
+    bool enabled = false;
+    std::string vocabulary = "configs/vocabulary/orb_k10_l4.bin";  // configs/vocabulary/README.md
+    LoopDetectionParams detection;
+    LoopCorrectionParams correction;
+    int fusion_keyframes = 5;  // the current keyframe's covisible ones whose points are fused too
+    // A full inertial BA after each correction (ORB-SLAM3 runs one): the essential graph alone spreads the
+    // drift evenly along the path, the BA puts it where the visual and inertial terms say it came from.
+    bool global_ba = true;
+
+    // Keys: enabled, vocabulary, detection {..}, correction {..}, fusion_keyframes, global_ba.
+    static LoopClosing fromConfig(const ConfigNode& node);
+  } loop_closing;
 
   static VisualInertialSlamParams fromConfig(const ConfigNode& node);
 };
@@ -253,6 +271,12 @@ class VisualInertialSlam {
   void mergeIntoLostMap();
   // The frames of the lost interval that no map tracked, dead-reckoned from the lost map's last keyframe.
   void deadReckonLostFrames(const LostMap& lost, double until_t);
+  // Local mapping's loop step (the caller holds the map's unique lock): the keyframe's words into the
+  // database and, once inertial, a loop searched and its correction solved, left for tracking's thread.
+  void detectLoop(Map& map, KeyFrameId keyframe);
+  // Tracking's thread: the correction solved by local mapping written back and the two sides fused.
+  void applyPendingLoop();
+  nlohmann::json loopStatistics() const;
 
   const Rig& rig_;
   VisualInertialSlamParams params_;
@@ -296,6 +320,20 @@ class VisualInertialSlam {
   // guesses the wall and plan modules must not fit (guarded by the map's lock).
   std::unordered_set<MapPointId> seed_unmeasured_;
 
+  // Loop closing: the detector (and its database) is local mapping's; the pending correction passes to
+  // tracking's thread under loop_mutex_, which guards the loop edges too.
+  struct PendingLoop {
+    MapId map;
+    LoopEdge edge;
+    LoopSolution solution;
+  };
+  std::unique_ptr<LoopDetector> loop_detector_;
+  mutable std::mutex loop_mutex_;
+  std::optional<PendingLoop> pending_loop_;
+  std::atomic<bool> loop_pending_ = false;
+  std::vector<LoopEdge> loop_edges_;
+  std::atomic<bool> global_ba_pending_ = false;
+
   // Local mapping's thread and its queue of keyframes (threaded mode).
   std::thread mapper_;
   mutable std::mutex queue_mutex_;
@@ -311,6 +349,9 @@ class VisualInertialSlam {
     std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
     std::size_t maps_merged = 0, merges_refused = 0;
+    std::size_t loops_closed = 0, loops_dropped = 0;
+    std::vector<double> loop_shifts_m, loop_yaws_deg;  // each correction at its current keyframe
+    double loop_s = 0.0;
     std::vector<double> merge_gaps_s;  // dead-reckoned span of each merge
     double inertial_scale = 0.0;
     std::vector<double> refined_scales;  // each refinement's scale factor

@@ -54,6 +54,18 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.max_lost_before_imu_s = node.getInRange<double>("max_lost_before_imu_s", p.max_lost_before_imu_s, 0.0, 60.0);
   p.merge_maps = node.get<bool>("merge_maps", p.merge_maps);
   p.merge_max_gap_s = node.getInRange<double>("merge_max_gap_s", p.merge_max_gap_s, 0.0, 1000.0);
+  p.loop_closing = LoopClosing::fromConfig(node.child("loop_closing", true));
+  return p;
+}
+
+VisualInertialSlamParams::LoopClosing VisualInertialSlamParams::LoopClosing::fromConfig(const ConfigNode& node) {
+  LoopClosing p;
+  p.enabled = node.get<bool>("enabled", p.enabled);
+  p.vocabulary = node.get<std::string>("vocabulary", p.vocabulary);
+  p.detection = LoopDetectionParams::fromConfig(node.child("detection", true));
+  p.correction = LoopCorrectionParams::fromConfig(node.child("correction", true));
+  p.fusion_keyframes = node.getInRange<int>("fusion_keyframes", p.fusion_keyframes, 0, 100);
+  p.global_ba = node.get<bool>("global_ba", p.global_ba);
   return p;
 }
 

@@ -1,7 +1,7 @@
 // End to end: the visual-inertial SLAM (configs/vio.yaml) on a short sequence of the demo site, rendered
 // once per test program, and on degraded copies of it (black frames, a camera missing, an IMU gap), plus
-// a start standing still for 10 s; the SLAM with the wall module (configs/walls.yaml) on it, and the full
-// pipeline with the floor-plan integration (configs/full.yaml) against it without the plan.
+// a start standing still for 10 s and a tour back to its start (loop closing); the SLAM with the wall
+// module (configs/walls.yaml) on it, and the full pipeline with the floor-plan integration (configs/full.yaml) against it without the plan.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -246,6 +246,30 @@ TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
   const eval::TrajectoryEvaluation e = evaluate(dataset, run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_2d.rmse, 0.5);
+}
+
+// The demo site walked round and back to its start (configs/scenarios/demo_loop.yaml, back at 38 s of
+// 45): the revisit is recognized, verified on both cameras and closed, by the few centimetres the demo's
+// drift leaves, and the closed trajectory is as accurate as the open one.
+TEST(LoopClosing, ClosesTheLoopOfATourBackToItsStart) {
+  const std::string dir = test::scratchDir();
+  sim::SimulateOptions options;
+  options.scenario = kConfigs + "/scenarios/demo_loop.yaml";
+  options.out_dir = dir + "/dataset";
+  options.threads = 2;
+  sim::simulateToDataset(options);
+  const nlohmann::json closed = runVio(options.out_dir, dir + "/closed");
+  const nlohmann::json& loops = closed["modules"]["slam"]["loop_closing"];
+  ASSERT_TRUE(loops["enabled"].get<bool>()) << "configs/vio.yaml closes loops";
+  EXPECT_GE(loops["loops_closed"].get<std::size_t>(), 1u) << loops.dump(1);
+  for (const auto& shift : loops["correction_shift_m"]) EXPECT_LT(shift.get<double>(), 0.1) << loops.dump(1);
+  const nlohmann::json open = runVio(options.out_dir, dir + "/open", {"modules.slam.params.slam.loop_closing.enabled=false"});
+  EXPECT_FALSE(open["modules"]["slam"]["loop_closing"]["enabled"].get<bool>());
+  const eval::TrajectoryEvaluation with_loops = evaluate(options.out_dir, dir + "/closed");
+  const eval::TrajectoryEvaluation without = evaluate(options.out_dir, dir + "/open");
+  EXPECT_GE(with_loops.coverage, 0.99);
+  EXPECT_LT(with_loops.ape_3d.rmse, 0.05);
+  EXPECT_LT(with_loops.ape_3d.rmse, without.ape_3d.rmse + 0.005);
 }
 
 TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {

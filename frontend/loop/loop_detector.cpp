@@ -1,0 +1,163 @@
+#include "frontend/loop/loop_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "core/geometry/pose4dof.hpp"
+
+namespace mvp {
+namespace {
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+cv::Mat allDescriptors(const KeyFrame& keyframe) {
+  std::vector<cv::Mat> rows;
+  for (const CameraFeatures& camera : keyframe.cameras) {
+    if (!camera.descriptors.empty()) rows.push_back(camera.descriptors);
+  }
+  cv::Mat all;
+  if (!rows.empty()) cv::vconcat(rows, all);
+  return all;
+}
+
+// `candidate` and its best covisible keyframes, `count` keyframes in all.
+std::set<KeyFrameId> regionOf(const Map& map, KeyFrameId candidate, int count) {
+  std::set<KeyFrameId> region{candidate};
+  for (const auto& [id, shared] : map.covisibleKeyFrames(candidate)) {
+    if (region.size() >= static_cast<std::size_t>(count)) break;
+    region.insert(id);
+  }
+  return region;
+}
+
+std::vector<MapPointId> regionPoints(const Map& map, const std::set<KeyFrameId>& region) {
+  std::set<MapPointId> points;
+  for (const KeyFrameId id : region) {
+    for (const auto& camera : map.keyFrame(id).points) {
+      for (const auto& point : camera) {
+        if (point && map.hasMapPoint(*point)) points.insert(*point);
+      }
+    }
+  }
+  return {points.begin(), points.end()};
+}
+
+// How far `difference` (world to world) moves `position`.
+double shiftAt(const SE3& difference, const Eigen::Vector3d& position) {
+  return (difference.rotation() * position + difference.translation() - position).norm();
+}
+
+}  // namespace
+
+LoopDetectionParams LoopDetectionParams::fromConfig(const ConfigNode& node) {
+  LoopDetectionParams p;
+  p.min_age_s = node.getInRange<double>("min_age_s", p.min_age_s, 0.0, 1e6);
+  p.max_candidates = node.getInRange<int>("max_candidates", p.max_candidates, 1, 100);
+  p.consistent_queries = node.getInRange<int>("consistent_queries", p.consistent_queries, 1, 100);
+  p.score_neighbours = node.getInRange<int>("score_neighbours", p.score_neighbours, 1, 1000);
+  p.region_keyframes = node.getInRange<int>("region_keyframes", p.region_keyframes, 1, 1000);
+  p.min_inliers = node.getInRange<int>("min_inliers", p.min_inliers, 3, 100000);
+  p.max_tilt_deg = node.getInRange<double>("max_tilt_deg", p.max_tilt_deg, 0.0, 90.0);
+  p.max_shift_m = node.getInRange<double>("max_shift_m", p.max_shift_m, 0.0, 1e4);
+  p.max_yaw_deg = node.getInRange<double>("max_yaw_deg", p.max_yaw_deg, 0.0, 180.0);
+  p.consistency_m = node.getInRange<double>("consistency_m", p.consistency_m, 0.0, 100.0);
+  p.consistency_deg = node.getInRange<double>("consistency_deg", p.consistency_deg, 0.0, 180.0);
+  p.verification = RelocalizationParams::fromConfig(node.child("verification", true));
+  return p;
+}
+
+LoopDetector::LoopDetector(std::shared_ptr<const OrbVocabulary> vocabulary, const LoopDetectionParams& params)
+    : vocabulary_(std::move(vocabulary)), params_(params) {}
+
+void LoopDetector::add(const KeyFrame& keyframe) {
+  database_.add(keyframe.id, vocabulary_->transform(allDescriptors(keyframe)));
+}
+
+std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyframe, const Rig& rig,
+                                                 const LocalMapTrackingParams& tracking) {
+  if (!database_.contains(keyframe) || !map.hasKeyFrame(keyframe)) return std::nullopt;
+  ++counts_.queries;
+  const KeyFrame& query = map.keyFrame(keyframe);
+  const BowVector& words = database_.bow(keyframe);
+  std::set<KeyFrameId> neighbourhood{keyframe};
+  double bar = 1.0;
+  int scored = 0;
+  for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+    neighbourhood.insert(id);
+    if (scored < params_.score_neighbours && database_.contains(id)) {
+      bar = std::min(bar, OrbVocabulary::score(words, database_.bow(id)));
+      ++scored;
+    }
+  }
+  if (scored == 0) return std::nullopt;  // no surroundings to measure a revisit against
+  const auto accept = [&](KeyFrameId id) {
+    return map.hasKeyFrame(id) && !neighbourhood.contains(id) && map.keyFrame(id).t <= query.t - params_.min_age_s;
+  };
+  // ORB-SLAM2's temporal consistency: a candidate is verified once its region was a candidate's region
+  // (shared a keyframe with one) in the queries before, consistent_queries in a row.
+  std::vector<ConsistentGroup> groups;
+  std::vector<std::pair<PlaceCandidate, std::set<KeyFrameId>>> consistent;
+  for (const PlaceCandidate& candidate :
+       database_.query(words, bar, static_cast<std::size_t>(params_.max_candidates), accept)) {
+    ++counts_.candidates;
+    std::set<KeyFrameId> region = regionOf(map, candidate.keyframe, params_.region_keyframes);
+    int count = 1;
+    for (const ConsistentGroup& earlier : groups_) {
+      const bool shared = std::any_of(region.begin(), region.end(), [&](KeyFrameId id) { return earlier.keyframes.contains(id); });
+      if (shared) count = std::max(count, earlier.count + 1);
+    }
+    groups.push_back({region, count});
+    if (count >= params_.consistent_queries) consistent.emplace_back(candidate, std::move(region));
+  }
+  groups_ = std::move(groups);
+  for (const auto& [candidate, keyframes] : consistent) {
+    ++counts_.verifications;
+    const std::vector<MapPointId> region = regionPoints(map, keyframes);
+    std::size_t inliers = 0;
+    const std::optional<SE3> by_loop = verify(map, query, region, rig, tracking, &inliers);
+    const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
+    if (!by_loop || !plausible(difference, query.T_world_imu.translation())) {
+      ++counts_.refused_geometry;
+      continue;
+    }
+    std::size_t earlier_inliers = 0;
+    const std::optional<SE3> earlier_by_loop =
+        query.previous && map.hasKeyFrame(*query.previous)
+            ? verify(map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
+            : std::nullopt;
+    if (!earlier_by_loop) {
+      ++counts_.refused_consistency;
+      continue;
+    }
+    const SE3 earlier_difference = *earlier_by_loop * map.keyFrame(*query.previous).T_world_imu.inverse();
+    const SE3 between = earlier_difference * difference.inverse();
+    const double yaw_apart = degrees(std::abs(Pose4Dof::fromSE3(between).yaw));
+    if (yaw_apart > params_.consistency_deg || shiftAt(between, by_loop->translation()) > params_.consistency_m) {
+      ++counts_.refused_consistency;
+      continue;
+    }
+    ++counts_.verified;
+    return DetectedLoop{keyframe, candidate.keyframe, candidate.score, inliers, *by_loop};
+  }
+  return std::nullopt;
+}
+
+std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, const std::vector<MapPointId>& region,
+                                        const Rig& rig, const LocalMapTrackingParams& tracking,
+                                        std::size_t* inliers) const {
+  const RelocalizationResult result = relocalize(map, region, query.cameras, rig, params_.verification, tracking);
+  *inliers = result.tracked.inliers;
+  if (!result.success || result.tracked.inliers < static_cast<std::size_t>(params_.min_inliers)) return std::nullopt;
+  return result.tracked.T_world_imu;
+}
+
+bool LoopDetector::plausible(const SE3& difference, const Eigen::Vector3d& position) const {
+  const YawTilt split = splitYawTilt(difference.rotation());
+  const double tilt = degrees(Eigen::AngleAxisd(split.tilt).angle());
+  return tilt <= params_.max_tilt_deg && degrees(std::abs(split.yaw)) <= params_.max_yaw_deg &&
+         shiftAt(difference, position) <= params_.max_shift_m;
+}
+
+}  // namespace mvp

@@ -1,5 +1,7 @@
 #include "sim/scenario.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/config/config.hpp"
@@ -8,6 +10,12 @@
 namespace fs = std::filesystem;
 
 namespace mvp::sim {
+
+double FastTurn::yawAt(double t) const {
+  const double u = std::clamp((t - start_s) / duration_s, 0.0, 1.0);
+  return angle_deg * M_PI / 180.0 * 0.5 * (1.0 - std::cos(M_PI * u));
+}
+
 namespace {
 
 std::string resolvePath(const ConfigNode& node, const std::string& key, const fs::path& base, bool must_exist) {
@@ -70,6 +78,13 @@ TourParams readTour(const ConfigNode& n) {
   t.camera_pitch_deg = n.getInRange("camera_pitch_deg", t.camera_pitch_deg, -60.0, 60.0);
   t.clearance_m = n.getInRange("clearance_m", t.clearance_m, 0.2, 2.0);
   t.seed = readSeed(n, "seed", 0);
+  for (const ConfigNode& f : n.list("fast_turns", true)) {
+    FastTurn turn;
+    turn.start_s = f.getInRange("start_s", 0.0, 1e5);
+    turn.angle_deg = f.getInRange("angle_deg", turn.angle_deg, -3600.0, 3600.0);
+    turn.duration_s = f.getInRange("duration_s", turn.duration_s, 0.05, 60.0);
+    t.fast_turns.push_back(turn);
+  }
   return t;
 }
 

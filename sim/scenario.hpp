@@ -28,6 +28,16 @@ struct PlanSource {
   std::optional<GeneratedSiteParams> generate;
 };
 
+// Fault injection on a generated tour: a whip turn, angle_deg about the vertical in duration_s from
+// start_s (a smooth 1 - cos profile, peak rate angle * pi / (2 duration)), walking or standing on as before.
+struct FastTurn {
+  double start_s = 0.0;
+  double angle_deg = 360.0;
+  double duration_s = 1.0;
+  // The yaw it has added by time t (seconds from the tour's start).
+  double yawAt(double t) const;
+};
+
 struct TourParams {
   double speed_mps = 1.0;         // walking speed
   double standing_s = 6.0;        // standing still at the start, past the 5 s anchoring time of init_pose.tum
@@ -43,6 +53,7 @@ struct TourParams {
   double camera_pitch_deg = 20.0; // cam0 optical axis above the horizon (the Hilti runs: ~20 deg)
   double clearance_m = 0.5;       // minimum distance of the path from walls
   std::uint64_t seed = 0;         // 0: the scenario seed
+  std::vector<FastTurn> fast_turns;
 };
 
 struct TrajectorySource {

@@ -231,7 +231,9 @@ std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& p
     const Eigen::Vector2d tangent = path[b] - path[a];
     const double path_yaw = std::atan2(tangent.y(), tangent.x());
     const double walking = std::min(1.0, speed / std::max(params.speed_mps, 0.1));
-    const double wanted = path_yaw + extra_yaw + walking * head * std::sin(2 * M_PI * t / 5.5 + head_phase);
+    double whip = 0;
+    for (const FastTurn& turn : params.fast_turns) whip += turn.yawAt(t);
+    const double wanted = path_yaw + extra_yaw + whip + walking * head * std::sin(2 * M_PI * t / 5.5 + head_phase);
     // The body yaw follows the wanted heading continuously (no 2 pi jumps).
     yaw_state = std::isnan(yaw_state) ? wanted : yaw_state + wrapAngle(wanted - yaw_state);
     const double bob = walking * 0.015 * std::sin(gait_phase);

@@ -88,5 +88,43 @@ TEST(TourGenerator, AStartTurnRotatesInPlaceWhileStanding) {
   EXPECT_GT((at(0.0).pose.translation() - at(16.0).pose.translation()).norm(), 1.0);
 }
 
+TEST(TourGenerator, AFastTurnAddsItsAngleInItsIntervalOnly) {
+  const FloorPlan plan = openFacadeBuilding();
+  TourParams params;
+  params.waypoints = 6;
+  const std::vector<StampedPose> plain = generateTour(plan, params, 3, 0.0, 20.0, 0.0);
+  params.fast_turns = {{12.0, 90.0, 0.5}};
+  const std::vector<StampedPose> whipped = generateTour(plan, params, 3, 0.0, 20.0, 0.0);
+  ASSERT_EQ(plain.size(), whipped.size());
+  const auto yawDifference = [&](double t) {
+    const std::size_t i = static_cast<std::size_t>(std::lround(t * 100.0));
+    const Eigen::Vector3d a = plain[i].pose.rotation().col(2), b = whipped[i].pose.rotation().col(2);
+    return std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y()) * 180.0 / M_PI;
+  };
+  EXPECT_NEAR(yawDifference(11.9), 0.0, 1e-6);
+  EXPECT_NEAR(yawDifference(12.25), 45.0, 1.0);  // half way through the 1 - cos profile
+  EXPECT_NEAR(yawDifference(13.0), 90.0, 1e-6);
+  // The path is the same: only the heading turns.
+  EXPECT_LT((plain[1500].pose.translation() - whipped[1500].pose.translation()).norm(), 1e-9);
+}
+
+TEST(TourGenerator, AReturningTourComesBackToWhereItStarted) {
+  const FloorPlan plan = openFacadeBuilding();
+  TourParams params;
+  params.waypoints = 2;
+  const auto nearestReturn = [&](bool return_to_start) {
+    params.return_to_start = return_to_start;
+    const std::vector<StampedPose> tour = generateTour(plan, params, 3, 0.0, 300.0, 0.0);
+    double nearest = 1e9;
+    for (std::size_t i = tour.size() / 2; i < tour.size(); ++i) {
+      nearest = std::min(nearest, (tour[i].pose.translation() - tour.front().pose.translation()).head<2>().norm());
+    }
+    return nearest;
+  };
+  // In the second half of the walk (which then goes back and forth at its end, corridor reversals).
+  EXPECT_LT(nearestReturn(true), 1.0);
+  EXPECT_GT(nearestReturn(false), 2.0);
+}
+
 }  // namespace
 }  // namespace mvp::sim

@@ -22,16 +22,6 @@ cv::Mat allDescriptors(const KeyFrame& keyframe) {
   return all;
 }
 
-// `candidate` and its best covisible keyframes, `count` keyframes in all.
-std::set<KeyFrameId> regionOf(const Map& map, KeyFrameId candidate, int count) {
-  std::set<KeyFrameId> region{candidate};
-  for (const auto& [id, shared] : map.covisibleKeyFrames(candidate)) {
-    if (region.size() >= static_cast<std::size_t>(count)) break;
-    region.insert(id);
-  }
-  return region;
-}
-
 std::vector<MapPointId> regionPoints(const Map& map, const std::set<KeyFrameId>& region) {
   std::set<MapPointId> points;
   for (const KeyFrameId id : region) {
@@ -50,6 +40,15 @@ double shiftAt(const SE3& difference, const Eigen::Vector3d& position) {
 }
 
 }  // namespace
+
+std::vector<KeyFrameId> keyFrameRegion(const Map& map, KeyFrameId keyframe, int count) {
+  std::vector<KeyFrameId> region{keyframe};
+  for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+    if (region.size() >= static_cast<std::size_t>(count)) break;
+    region.push_back(id);
+  }
+  return region;
+}
 
 LoopDetectionParams LoopDetectionParams::fromConfig(const ConfigNode& node) {
   LoopDetectionParams p;
@@ -102,7 +101,8 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   for (const PlaceCandidate& candidate :
        database_.query(words, bar, static_cast<std::size_t>(params_.max_candidates), accept)) {
     ++counts_.candidates;
-    std::set<KeyFrameId> region = regionOf(map, candidate.keyframe, params_.region_keyframes);
+    const std::vector<KeyFrameId> members = keyFrameRegion(map, candidate.keyframe, params_.region_keyframes);
+    std::set<KeyFrameId> region(members.begin(), members.end());
     int count = 1;
     for (const ConsistentGroup& earlier : groups_) {
       const bool shared = std::any_of(region.begin(), region.end(), [&](KeyFrameId id) { return earlier.keyframes.contains(id); });

@@ -48,6 +48,9 @@ struct LoopDetectionParams {
   static LoopDetectionParams fromConfig(const ConfigNode& node);
 };
 
+// `keyframe` and its best covisible keyframes, `count` in all: a loop's region on either side.
+std::vector<KeyFrameId> keyFrameRegion(const Map& map, KeyFrameId keyframe, int count);
+
 // A verified loop: keyframe `current` (now at T_world_current) is at T_world_current_by_loop by the map
 // around `loop`.
 struct DetectedLoop {

@@ -10,11 +10,6 @@
 #include "frontend/slam/visual_inertial_slam.hpp"
 
 namespace mvp {
-namespace {
-
-double degrees(double radians) { return radians * 180.0 / M_PI; }
-
-}  // namespace
 
 void VisualInertialSlam::detectLoop(Map& map, KeyFrameId keyframe) {
   const auto started = std::chrono::steady_clock::now();
@@ -75,21 +70,14 @@ void VisualInertialSlam::applyPendingLoop() {
     ++map_moves_;
     const SE3& after = map.keyFrame(loop->edge.current).T_world_imu;
     counters_.loop_shifts_m.push_back((after.translation() - before.translation()).norm());
-    counters_.loop_yaws_deg.push_back(degrees(Pose4Dof::fromSE3(after * before.inverse()).yaw));
+    counters_.loop_yaws_deg.push_back(Pose4Dof::fromSE3(after * before.inverse()).yaw * 180.0 / M_PI);
 
     // The points the two sides mapped twice become one, so tracking holds the old map from here.
-    std::vector<KeyFrameId> loop_side{loop->edge.loop};
-    for (const auto& [id, shared] : map.covisibleKeyFrames(loop->edge.loop)) {
-      if (loop_side.size() >= static_cast<std::size_t>(params_.loop_closing.detection.region_keyframes)) break;
-      loop_side.push_back(id);
-    }
-    std::vector<KeyFrameId> current_side{loop->edge.current};
-    for (const auto& [id, shared] : map.covisibleKeyFrames(loop->edge.current)) {
-      if (current_side.size() > static_cast<std::size_t>(params_.loop_closing.fusion_keyframes)) break;
-      current_side.push_back(id);
-    }
-    for (const KeyFrameId k : current_side) {
-      if (!map.hasKeyFrame(k) || !params_.fuse_points) continue;
+    const std::vector<KeyFrameId> loop_side =
+        keyFrameRegion(map, loop->edge.loop, params_.loop_closing.detection.region_keyframes);
+    const std::vector<KeyFrameId> current_side =
+        keyFrameRegion(map, loop->edge.current, params_.loop_closing.fusion_keyframes + 1);
+    for (const KeyFrameId k : params_.fuse_points ? current_side : std::vector<KeyFrameId>{}) {
       const PointFusionCounts fused = fuseWithNeighbours(map, k, loop_side, rig_, params_.fusion);
       counters_.points_fused += fused.merged;
       counters_.fusion_observations += fused.observations_added;

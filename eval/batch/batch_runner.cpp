@@ -64,6 +64,8 @@ nlohmann::json slamFigures(const fs::path& run_json) {
                           "maps_merged", "inertial_initialized"}) {
     figures[key] = run.at(slam).value(key, nlohmann::json(nullptr));
   }
+  const nlohmann::json::json_pointer by_place("/modules/slam/loop_closing/maps_merged");
+  figures["maps_merged_by_place"] = run.contains(by_place) ? run.at(by_place) : nlohmann::json(nullptr);
   return figures;
 }
 

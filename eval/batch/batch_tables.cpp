@@ -34,6 +34,7 @@ const std::vector<BatchMetric>& batchMetrics() {
       {"IMU scale [s]", "/slam/time_to_imu_observed_scale_s"},
       {"map resets", "/slam/map_resets"},
       {"maps merged", "/slam/maps_merged"},
+      {"merged by place", "/slam/maps_merged_by_place"},
   };
   return metrics;
 }

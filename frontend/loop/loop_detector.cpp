@@ -74,7 +74,8 @@ void LoopDetector::add(const KeyFrame& keyframe) {
   database_.add(keyframe.id, vocabulary_->transform(allDescriptors(keyframe)));
 }
 
-std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyframe, const Rig& rig,
+std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyframe,
+                                                 const std::vector<const Map*>& earlier, const Rig& rig,
                                                  const LocalMapTrackingParams& tracking) {
   if (!database_.contains(keyframe) || !map.hasKeyFrame(keyframe)) return std::nullopt;
   ++counts_.queries;
@@ -91,8 +92,16 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     }
   }
   if (scored == 0) return std::nullopt;  // no surroundings to measure a revisit against
+  // The map a database keyframe is in, among those searched (null: none of them).
+  const auto home = [&](KeyFrameId id) -> const Map* {
+    if (map.hasKeyFrame(id)) return &map;
+    const auto found = std::find_if(earlier.begin(), earlier.end(), [&](const Map* m) { return m->hasKeyFrame(id); });
+    return found == earlier.end() ? nullptr : *found;
+  };
   const auto accept = [&](KeyFrameId id) {
-    return map.hasKeyFrame(id) && !neighbourhood.contains(id) && map.keyFrame(id).t <= query.t - params_.min_age_s;
+    const Map* in = home(id);
+    if (in != &map) return in != nullptr;  // another map: any of its places may be revisited
+    return !neighbourhood.contains(id) && map.keyFrame(id).t <= query.t - params_.min_age_s;
   };
   // ORB-SLAM2's temporal consistency: a candidate is verified once its region was a candidate's region
   // (shared a keyframe with one) in the queries before, consistent_queries in a row.
@@ -101,7 +110,8 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   for (const PlaceCandidate& candidate :
        database_.query(words, bar, static_cast<std::size_t>(params_.max_candidates), accept)) {
     ++counts_.candidates;
-    const std::vector<KeyFrameId> members = keyFrameRegion(map, candidate.keyframe, params_.region_keyframes);
+    const std::vector<KeyFrameId> members = keyFrameRegion(*home(candidate.keyframe), candidate.keyframe,
+                                                           params_.region_keyframes);
     std::set<KeyFrameId> region(members.begin(), members.end());
     int count = 1;
     for (const ConsistentGroup& earlier : groups_) {
@@ -114,18 +124,19 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   groups_ = std::move(groups);
   for (const auto& [candidate, keyframes] : consistent) {
     ++counts_.verifications;
-    const std::vector<MapPointId> region = regionPoints(map, keyframes);
+    const Map& loop_map = *home(candidate.keyframe);
+    const std::vector<MapPointId> region = regionPoints(loop_map, keyframes);
     std::size_t inliers = 0;
-    const std::optional<SE3> by_loop = verify(map, query, region, rig, tracking, &inliers);
+    const std::optional<SE3> by_loop = verify(loop_map, query, region, rig, tracking, &inliers);
     const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
-    if (!by_loop || !plausible(difference, query.T_world_imu.translation())) {
+    if (!by_loop || !plausible(difference, query.T_world_imu.translation(), &loop_map == &map)) {
       ++counts_.refused_geometry;
       continue;
     }
     std::size_t earlier_inliers = 0;
     const std::optional<SE3> earlier_by_loop =
         query.previous && map.hasKeyFrame(*query.previous)
-            ? verify(map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
+            ? verify(loop_map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
             : std::nullopt;
     if (!earlier_by_loop) {
       ++counts_.refused_consistency;
@@ -139,7 +150,7 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
       continue;
     }
     ++counts_.verified;
-    return DetectedLoop{keyframe, candidate.keyframe, candidate.score, inliers, *by_loop};
+    return DetectedLoop{keyframe, candidate.keyframe, loop_map.id(), candidate.score, inliers, *by_loop};
   }
   return std::nullopt;
 }
@@ -153,11 +164,11 @@ std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, c
   return result.tracked.T_world_imu;
 }
 
-bool LoopDetector::plausible(const SE3& difference, const Eigen::Vector3d& position) const {
+bool LoopDetector::plausible(const SE3& difference, const Eigen::Vector3d& position, bool bounded) const {
   const YawTilt split = splitYawTilt(difference.rotation());
   const double tilt = degrees(Eigen::AngleAxisd(split.tilt).angle());
-  return tilt <= params_.max_tilt_deg && degrees(std::abs(split.yaw)) <= params_.max_yaw_deg &&
-         shiftAt(difference, position) <= params_.max_shift_m;
+  if (tilt > params_.max_tilt_deg) return false;
+  return !bounded || (degrees(std::abs(split.yaw)) <= params_.max_yaw_deg && shiftAt(difference, position) <= params_.max_shift_m);
 }
 
 }  // namespace mvp

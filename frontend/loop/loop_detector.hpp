@@ -11,7 +11,12 @@
 // which ORB-SLAM3 checks on covisible keyframes), and, the map being gravity-aligned, the difference must
 // be a yaw and a shift with nearly no roll or pitch.
 //
-// The caller holds the map's shared lock (see map.hpp).
+// The same query finds the places of earlier maps (map merging through place recognition): a keyframe of
+// a map started after a tracking loss that verifies against an earlier map's points says where the new
+// map lies in the old one's frame. Both maps being gravity-aligned, that difference may be any yaw and
+// shift but must have nearly no tilt.
+//
+// The caller holds the maps' shared locks (see map.hpp).
 #include <memory>
 #include <optional>
 #include <set>
@@ -52,10 +57,11 @@ struct LoopDetectionParams {
 std::vector<KeyFrameId> keyFrameRegion(const Map& map, KeyFrameId keyframe, int count);
 
 // A verified loop: keyframe `current` (now at T_world_current) is at T_world_current_by_loop by the map
-// around `loop`.
+// around `loop`, in the frame of map `loop_map` (the current keyframe's own map, or an earlier one).
 struct DetectedLoop {
   KeyFrameId current = 0;
   KeyFrameId loop = 0;
+  MapId loop_map = 0;
   double score = 0.0;
   std::size_t inliers = 0;
   SE3 T_world_current_by_loop;
@@ -72,16 +78,18 @@ class LoopDetector {
   // Adds (or replaces) the keyframe's words; the database is shared by every map of the atlas.
   void add(const KeyFrame& keyframe);
   void erase(KeyFrameId keyframe) { database_.erase(keyframe); }
-  // The loop `keyframe` closes in `map`, if one is verified. `tracking` refines verified poses.
-  std::optional<DetectedLoop> detect(const Map& map, KeyFrameId keyframe, const Rig& rig,
-                                     const LocalMapTrackingParams& tracking);
+  // The loop `keyframe` closes in `map`, or the place of one of the `earlier` maps it revisits, if one is
+  // verified. `tracking` refines verified poses.
+  std::optional<DetectedLoop> detect(const Map& map, KeyFrameId keyframe, const std::vector<const Map*>& earlier,
+                                     const Rig& rig, const LocalMapTrackingParams& tracking);
   const LoopDetectionCounts& counts() const { return counts_; }
 
  private:
   std::optional<SE3> verify(const Map& map, const KeyFrame& query, const std::vector<MapPointId>& region,
                             const Rig& rig, const LocalMapTrackingParams& tracking, std::size_t* inliers) const;
-  // A yaw and a shift (at `position`, the keyframe's) within the bounds, with nearly no tilt.
-  bool plausible(const SE3& difference, const Eigen::Vector3d& position) const;
+  // Nearly no tilt and, within one map (`bounded`), a yaw and a shift (at `position`, the keyframe's)
+  // within the bounds.
+  bool plausible(const SE3& difference, const Eigen::Vector3d& position, bool bounded) const;
 
   std::shared_ptr<const OrbVocabulary> vocabulary_;
   LoopDetectionParams params_;

@@ -34,9 +34,13 @@ Pose4Dof inertialMergeTransform(const NavState& last_in_old, const ImuBias& bias
 }
 
 Pose4Dof mergeTransform(const NavState& predicted_in_old, const SE3& first_in_new) {
+  return placeTransform(predicted_in_old.pose(), first_in_new);
+}
+
+Pose4Dof placeTransform(const SE3& in_old, const SE3& in_new) {
   Pose4Dof transform;
-  transform.yaw = wrapAngle(yawOf(predicted_in_old.R_world_imu) - yawOf(first_in_new.rotation()));
-  transform.t = predicted_in_old.p_world - rotationFromYaw(transform.yaw) * first_in_new.translation();
+  transform.yaw = wrapAngle(yawOf(in_old.rotation()) - yawOf(in_new.rotation()));
+  transform.t = in_old.translation() - rotationFromYaw(transform.yaw) * in_new.translation();
   return transform;
 }
 

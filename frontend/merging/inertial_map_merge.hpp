@@ -23,6 +23,10 @@ NavState deadReckonTo(const NavState& last, const ImuBias& bias, const std::vect
 // keyframe dead-reckoned to that keyframe's time.
 Pose4Dof mergeTransform(const NavState& predicted_in_old, const SE3& first_in_new);
 
+// The same for any one body pose known in both frames (`in_old`, `in_new`): the yaw of their difference
+// and the shift that puts the new position on the old one (a tilt between them is left out).
+Pose4Dof placeTransform(const SE3& in_old, const SE3& in_new);
+
 // The same from the samples: `last_in_old` dead-reckoned to `t_first`, the time of `first_in_new`.
 Pose4Dof inertialMergeTransform(const NavState& last_in_old, const ImuBias& bias, const std::vector<ImuSample>& samples,
                                 const SE3& first_in_new, double t_first, const Eigen::Vector3d& gravity_world);

@@ -878,6 +878,10 @@ void VisualInertialSlam::resetMap() {
     const KeyFrame& last = map.keyFrame(*last_keyframe_);
     lost_map_ = LostMap{map.id(), last.id, navState(last), last.bias};
   }
+  if (loop_detector_ && params_.loop_closing.merge_maps && inertial_initialized_ && last_keyframe_) {
+    const std::lock_guard lock(loop_mutex_);
+    earlier_maps_.push_back(atlas_.activeMap().id());
+  }
   atlas_.createMap();
   map_ready_ = false;
   last_keyframe_.reset();
@@ -939,6 +943,10 @@ void VisualInertialSlam::mergeIntoLostMap() {
   }
   atlas_.setActiveMap(old.id());
   atlas_.eraseMap(new_id);
+  {
+    const std::lock_guard lock(loop_mutex_);
+    std::erase(earlier_maps_, old.id());  // active again: no longer one to be revisited
+  }
   // The motion model's frames are world poses outside the map: they move with it.
   for (auto* tracked : {&last_tracked_, &before_last_tracked_}) {
     if (*tracked) (*tracked)->second = applyCorrection(transform, (*tracked)->second);

@@ -147,8 +147,12 @@ struct VisualInertialSlamParams {
     // A full inertial BA after each correction (ORB-SLAM3 runs one): the essential graph alone spreads the
     // drift evenly along the path, the BA puts it where the visual and inertial terms say it came from.
     bool global_ba = true;
+    // Map merging through place recognition: the maps given up while inertial and not merged by the IMU
+    // (slam.merge_maps off, or a loss longer than merge_max_gap_s) are searched too, and a verified
+    // revisit moves the active map into the earlier one's frame by the 4-DoF difference, once.
+    bool merge_maps = true;
 
-    // Keys: enabled, vocabulary, detection {..}, correction {..}, fusion_keyframes, global_ba.
+    // Keys: enabled, vocabulary, detection {..}, correction {..}, fusion_keyframes, global_ba, merge_maps.
     static LoopClosing fromConfig(const ConfigNode& node);
   } loop_closing;
 
@@ -276,6 +280,11 @@ class VisualInertialSlam {
   void detectLoop(Map& map, KeyFrameId keyframe);
   // Tracking's thread: the correction solved by local mapping written back and the two sides fused.
   void applyPendingLoop();
+  struct PendingLoop;
+  // The points mapped on both sides of a loop (or a merge) fused; the caller holds the map's unique lock.
+  void fuseLoopSides(Map& map, const LoopEdge& edge);
+  // Tracking's thread: the active map moved into the earlier map it revisits (with local mapping idle).
+  void mergeByPlace(const PendingLoop& merge);
   nlohmann::json loopStatistics() const;
 
   const Rig& rig_;
@@ -321,11 +330,15 @@ class VisualInertialSlam {
   std::unordered_set<MapPointId> seed_unmeasured_;
 
   // Loop closing: the detector (and its database) is local mapping's; the pending correction passes to
-  // tracking's thread under loop_mutex_, which guards the loop edges too.
+  // tracking's thread under loop_mutex_, which guards the loop edges and the earlier maps too.
   struct PendingLoop {
     MapId map;
     LoopEdge edge;
     LoopSolution solution;
+    // A revisit of an earlier map: the map the active one merges into, and where the current keyframe is
+    // in that map's frame (no solution then).
+    std::optional<MapId> merge_into;
+    SE3 T_earlier_current;
   };
   std::unique_ptr<LoopDetector> loop_detector_;
   mutable std::mutex loop_mutex_;
@@ -333,6 +346,8 @@ class VisualInertialSlam {
   std::atomic<bool> loop_pending_ = false;
   std::vector<LoopEdge> loop_edges_;
   std::atomic<bool> global_ba_pending_ = false;
+  // The maps given up while inertial and merged into none, searched for revisits (merge_maps).
+  std::vector<MapId> earlier_maps_;
 
   // Local mapping's thread and its queue of keyframes (threaded mode).
   std::thread mapper_;
@@ -348,7 +363,7 @@ class VisualInertialSlam {
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
-    std::size_t maps_merged = 0, merges_refused = 0;
+    std::size_t maps_merged = 0, merges_refused = 0, maps_merged_by_place = 0;
     std::size_t loops_closed = 0, loops_dropped = 0;
     std::vector<double> loop_shifts_m, loop_yaws_deg;  // each correction at its current keyframe
     double loop_s = 0.0;

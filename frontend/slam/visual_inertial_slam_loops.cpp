@@ -1,12 +1,15 @@
 // Loop closing in the SLAM (frontend/loop/ for the parts): local mapping detects and solves, tracking's
 // thread writes back at its next frame, so the motion model's world poses move with the map in the same
 // thread that uses them.
+#include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <shared_mutex>
 
 #include <spdlog/spdlog.h>
 
 #include "factors/relative_4dof_factor.hpp"
+#include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/visual_inertial_slam.hpp"
 
 namespace mvp {
@@ -23,8 +26,32 @@ void VisualInertialSlam::detectLoop(Map& map, KeyFrameId keyframe) {
   if (ready) {
     LocalMapTrackingParams tracking = params_.tracking;
     tracking.min_inliers = params_.min_inliers_inertial;
-    const std::optional<DetectedLoop> loop = loop_detector_->detect(map, keyframe, rig_, tracking);
-    if (loop) {
+    std::vector<MapId> earlier_ids;
+    {
+      const std::lock_guard lock(loop_mutex_);
+      earlier_ids = earlier_maps_;
+    }
+    // Only merges, on tracking's thread with this one idle, write the earlier maps.
+    std::vector<const Map*> earlier;
+    std::vector<std::shared_lock<std::shared_mutex>> earlier_locks;
+    for (const MapId id : earlier_ids) {
+      earlier.push_back(&atlas_.map(id));
+      earlier_locks.emplace_back(earlier.back()->mutex());
+    }
+    const std::optional<DetectedLoop> loop = loop_detector_->detect(map, keyframe, earlier, rig_, tracking);
+    if (loop && loop->loop_map != map.id()) {
+      const Map& into = atlas_.map(loop->loop_map);
+      const LoopEdge edge{loop->loop, loop->current,
+                          Relative4DofFactor::relativeOf(into.keyFrame(loop->loop).T_world_imu, loop->T_world_current_by_loop)};
+      spdlog::debug("map {}: keyframe {} (t={:.2f}) is at keyframe {}'s place in map {} (score {:.3f}, {} inliers)",
+                    map.id(), loop->current, map.keyFrame(loop->current).t, loop->loop, loop->loop_map, loop->score,
+                    loop->inliers);
+      {
+        const std::lock_guard lock(loop_mutex_);
+        pending_loop_ = PendingLoop{map.id(), edge, {}, loop->loop_map, loop->T_world_current_by_loop};
+      }
+      loop_pending_ = true;
+    } else if (loop) {
       const LoopEdge edge{loop->loop, loop->current,
                           Relative4DofFactor::relativeOf(map.keyFrame(loop->loop).T_world_imu, loop->T_world_current_by_loop)};
       std::vector<LoopEdge> edges;
@@ -40,7 +67,7 @@ void VisualInertialSlam::detectLoop(Map& map, KeyFrameId keyframe) {
                     solution.after.size(), solution.initial_cost, solution.final_cost);
       {
         const std::lock_guard lock(loop_mutex_);
-        pending_loop_ = PendingLoop{map.id(), edge, std::move(solution)};
+        pending_loop_ = PendingLoop{map.id(), edge, std::move(solution), std::nullopt, SE3()};
       }
       loop_pending_ = true;
     }
@@ -56,6 +83,10 @@ void VisualInertialSlam::applyPendingLoop() {
     loop_pending_ = false;
   }
   if (!loop) return;
+  if (loop->merge_into) {
+    mergeByPlace(*loop);
+    return;
+  }
   Map& map = atlas_.activeMap();
   LoopWriteBack written;
   {
@@ -72,17 +103,7 @@ void VisualInertialSlam::applyPendingLoop() {
     counters_.loop_shifts_m.push_back((after.translation() - before.translation()).norm());
     counters_.loop_yaws_deg.push_back(Pose4Dof::fromSE3(after * before.inverse()).yaw * 180.0 / M_PI);
 
-    // The points the two sides mapped twice become one, so tracking holds the old map from here.
-    const std::vector<KeyFrameId> loop_side =
-        keyFrameRegion(map, loop->edge.loop, params_.loop_closing.detection.region_keyframes);
-    const std::vector<KeyFrameId> current_side =
-        keyFrameRegion(map, loop->edge.current, params_.loop_closing.fusion_keyframes + 1);
-    for (const KeyFrameId k : params_.fuse_points ? current_side : std::vector<KeyFrameId>{}) {
-      const PointFusionCounts fused = fuseWithNeighbours(map, k, loop_side, rig_, params_.fusion);
-      counters_.points_fused += fused.merged;
-      counters_.fusion_observations += fused.observations_added;
-      unpublished_merges_.insert(unpublished_merges_.end(), fused.merges.begin(), fused.merges.end());
-    }
+    fuseLoopSides(map, loop->edge);
   }
   {
     const std::lock_guard lock(loop_mutex_);
@@ -98,6 +119,66 @@ void VisualInertialSlam::applyPendingLoop() {
                 counters_.loop_yaws_deg.back(), loop->edge.current);
 }
 
+// The points the two sides mapped twice become one, so tracking holds the old map from here.
+void VisualInertialSlam::fuseLoopSides(Map& map, const LoopEdge& edge) {
+  if (!params_.fuse_points) return;
+  const std::vector<KeyFrameId> loop_side = keyFrameRegion(map, edge.loop, params_.loop_closing.detection.region_keyframes);
+  for (const KeyFrameId k : keyFrameRegion(map, edge.current, params_.loop_closing.fusion_keyframes + 1)) {
+    const PointFusionCounts fused = fuseWithNeighbours(map, k, loop_side, rig_, params_.fusion);
+    counters_.points_fused += fused.merged;
+    counters_.fusion_observations += fused.observations_added;
+    unpublished_merges_.insert(unpublished_merges_.end(), fused.merges.begin(), fused.merges.end());
+  }
+}
+
+void VisualInertialSlam::mergeByPlace(const PendingLoop& merge) {
+  drainMappingQueue();
+  Map& map = atlas_.activeMap();
+  bool earlier_kept = false;
+  {
+    const std::lock_guard lock(loop_mutex_);
+    earlier_kept = std::find(earlier_maps_.begin(), earlier_maps_.end(), *merge.merge_into) != earlier_maps_.end();
+  }
+  // A reset since, or the current keyframe culled: the revisit is of a map that is no more.
+  if (merge.map != map.id() || !earlier_kept || !map.hasKeyFrame(merge.edge.current)) {
+    ++counters_.loops_dropped;
+    return;
+  }
+  Map& earlier = atlas_.map(*merge.merge_into);
+  const MapId merged_id = map.id();
+  Pose4Dof transform;
+  {
+    const std::scoped_lock lock(map.mutex(), earlier.mutex());
+    if (!earlier.hasKeyFrame(merge.edge.loop)) {
+      ++counters_.loops_dropped;
+      return;
+    }
+    // Both maps gravity-aligned (the detector refused a tilt): the yaw and shift that put the current
+    // keyframe where the earlier map sees it; each map's own geometry is kept.
+    transform = placeTransform(merge.T_earlier_current, map.keyFrame(merge.edge.current).T_world_imu);
+    moveMapRigidly(map, transform);
+    earlier.absorb(map);
+    fuseLoopSides(earlier, merge.edge);
+  }
+  atlas_.setActiveMap(earlier.id());
+  atlas_.eraseMap(merged_id);
+  {
+    const std::lock_guard lock(loop_mutex_);
+    std::erase(earlier_maps_, earlier.id());
+    loop_edges_.push_back(merge.edge);
+  }
+  for (auto* tracked : {&last_tracked_, &before_last_tracked_}) {
+    if (*tracked) (*tracked)->second = applyCorrection(transform, (*tracked)->second);
+  }
+  ++map_moves_;
+  map_frame_held_ = true;
+  ++counters_.maps_merged_by_place;
+  if (params_.loop_closing.global_ba) global_ba_pending_ = true;
+  spdlog::debug("map {} merged into map {} at keyframe {}'s place: yaw {:.1f} deg, shift ({:.2f} {:.2f} {:.2f}) m",
+                merged_id, earlier.id(), merge.edge.loop, transform.yaw * 180.0 / M_PI, transform.t.x(), transform.t.y(),
+                transform.t.z());
+}
+
 nlohmann::json VisualInertialSlam::loopStatistics() const {
   if (!loop_detector_) return {{"enabled", false}};
   const LoopDetectionCounts& c = loop_detector_->counts();
@@ -110,6 +191,7 @@ nlohmann::json VisualInertialSlam::loopStatistics() const {
           {"refused_consistency", c.refused_consistency},
           {"loops_closed", counters_.loops_closed},
           {"loops_dropped", counters_.loops_dropped},
+          {"maps_merged", counters_.maps_merged_by_place},
           {"correction_shift_m", counters_.loop_shifts_m},
           {"correction_yaw_deg", counters_.loop_yaws_deg},
           {"time_s", counters_.loop_s}};

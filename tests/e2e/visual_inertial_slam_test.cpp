@@ -249,29 +249,62 @@ TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
 }
 
 // The demo site walked round and back to its start (configs/scenarios/demo_loop.yaml, back at 38 s of
-// 45): the revisit is recognized, verified on both cameras and closed, by the few millimetres the demo's
+// 45), rendered once per test program.
+const std::string& loopTour() {
+  static const std::string dataset = [] {
+    sim::SimulateOptions options;
+    options.scenario = kConfigs + "/scenarios/demo_loop.yaml";
+    options.out_dir = test::scratchDir() + "/dataset";
+    options.threads = 2;
+    sim::simulateToDataset(options);
+    return options.out_dir;
+  }();
+  return dataset;
+}
+
+// The revisit is recognized, verified on both cameras and closed, by the few millimetres the demo's
 // drift leaves, and the closed trajectory is as accurate as the open one.
 TEST(LoopClosing, ClosesTheLoopOfATourBackToItsStart) {
   const std::string dir = test::scratchDir();
-  sim::SimulateOptions options;
-  options.scenario = kConfigs + "/scenarios/demo_loop.yaml";
-  options.out_dir = dir + "/dataset";
-  options.threads = 2;
-  sim::simulateToDataset(options);
-  const nlohmann::json closed = runVio(options.out_dir, dir + "/closed");
+  const std::string& dataset = loopTour();
+  const nlohmann::json closed = runVio(dataset, dir + "/closed");
   const nlohmann::json& loops = closed["modules"]["slam"]["loop_closing"];
   ASSERT_TRUE(loops["enabled"].get<bool>()) << "configs/vio.yaml closes loops";
   EXPECT_GE(loops["loops_closed"].get<std::size_t>(), 1u) << loops.dump(1);
   for (const auto& shift : loops["correction_shift_m"]) EXPECT_LT(shift.get<double>(), 0.1) << loops.dump(1);  // 0.002 m
-  const nlohmann::json open = runVio(options.out_dir, dir + "/open", {"modules.slam.params.slam.loop_closing.enabled=false"});
+  const nlohmann::json open = runVio(dataset, dir + "/open", {"modules.slam.params.slam.loop_closing.enabled=false"});
   EXPECT_FALSE(open["modules"]["slam"]["loop_closing"]["enabled"].get<bool>());
-  const eval::TrajectoryEvaluation with_loops = evaluate(options.out_dir, dir + "/closed");
-  const eval::TrajectoryEvaluation without = evaluate(options.out_dir, dir + "/open");
+  const eval::TrajectoryEvaluation with_loops = evaluate(dataset, dir + "/closed");
+  const eval::TrajectoryEvaluation without = evaluate(dataset, dir + "/open");
   EXPECT_GE(with_loops.coverage, 0.99);
   EXPECT_LT(with_loops.ape_3d.rmse, 0.05);
   // The demo drifts by millimetres: the loop has nothing to gain here and must not cost (0.016 against
   // 0.012 m when written; the full BA after it moves the estimate by a few millimetres).
   EXPECT_LT(with_loops.ape_3d.rmse, without.ape_3d.rmse + 0.01);
+}
+
+// Map merging through place recognition: the same tour with 4 s of black frames from 14 s, so the track
+// is lost for good and a second map starts. With the inertial merge off, the second map walks into
+// places the first one mapped, is recognized there and merged into the first map's frame: every frame
+// has its pose in that frame. Without either merge the first map's frames lose theirs.
+TEST(MapMerging, JoinsTheMapStartedAfterALossToTheFirstWhereItRevisitsIt) {
+  const std::string dir = test::scratchDir();
+  const std::string dataset = copyDataset(loopTour(), dir + "/dark");
+  blackenFrames(dataset, 210, 270);
+  const nlohmann::json report = runVio(dataset, dir + "/merged", {"modules.slam.params.slam.merge_maps=false"});
+  const nlohmann::json& slam = report["modules"]["slam"];
+  EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 1u) << slam.dump(1);
+  EXPECT_EQ(slam["maps_merged"].get<std::size_t>(), 0u) << "the inertial merge is off";
+  EXPECT_EQ(slam["loop_closing"]["maps_merged"].get<std::size_t>(), 1u) << slam["loop_closing"].dump(1);
+  const eval::TrajectoryEvaluation merged = evaluate(dataset, dir + "/merged");
+  EXPECT_GE(merged.coverage, 0.99);
+  EXPECT_LT(merged.ape_2d.rmse, 0.4) << slam.dump(1);  // 0.20 m when written (the first map's drift)
+  EXPECT_LT(merged.ape_3d.rmse, 0.25) << slam.dump(1);  // 0.13 m
+
+  runVio(dataset, dir + "/apart",
+         {"modules.slam.params.slam.merge_maps=false", "modules.slam.params.slam.loop_closing.merge_maps=false"});
+  const eval::TrajectoryEvaluation apart = evaluate(dataset, dir + "/apart");
+  EXPECT_LT(apart.coverage, 0.9);  // 0.80: the first map's frames are gone
 }
 
 TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {

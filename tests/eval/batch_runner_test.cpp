@@ -47,7 +47,8 @@ struct Fakes {
       nlohmann::json slam{{"time_to_metric_scale_s", 2.5 + offset_m},
                           {"time_to_imu_observed_scale_s", 6.5 + offset_m},
                           {"map_resets", 1},
-                          {"maps_merged", 1}};
+                          {"maps_merged", 1},
+                          {"loop_closing", {{"maps_merged", 2}}}};
       writeJsonFile(run_dir + "/run.json", nlohmann::json{{"modules", {{"slam", slam}}}});
     };
   }
@@ -103,6 +104,7 @@ TEST(BatchRunner, RendersOnceRunsAllAndResumes) {
   EXPECT_EQ(reused, 6);
   EXPECT_TRUE(resumed[0].reused);
   EXPECT_EQ(resumed[0].report["slam"]["maps_merged"], 4);
+  EXPECT_EQ(resumed[0].report["slam"]["maps_merged_by_place"], 2);
   EXPECT_TRUE(resumed[7].rendered);  // the job that needed long-seed2 first
   EXPECT_EQ(resumed[7].report["job"]["dataset"], "long-seed2");
 

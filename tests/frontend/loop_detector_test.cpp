@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/geometry/pose4dof.hpp"
@@ -16,10 +17,13 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // One place visited twice: keyframes 0 and 1 map it at t = 0 and 0.5 s; keyframes 2 and 3 come back at
 // t = 29.5 and 30 s with 2 deg and 0.4 m of drift, and map it again as new points (the old ones were not
-// found: no shared points, so the two visits are not covisible).
+// found: no shared points, so the two visits are not covisible). As two maps, the second visit is in
+// `second`, a map of its own whose frame is `drift` from the first's.
 struct RevisitedPlace {
   Rig rig = test::syntheticRig();
-  Map map;
+  std::shared_ptr<IdSource> id_source = std::make_shared<IdSource>();
+  Map map{0, id_source};
+  Map second{1, id_source};
   std::vector<Eigen::Vector3d> points;
   std::vector<cv::Mat> descriptors;
   std::vector<KeyFrameId> ids;
@@ -28,7 +32,9 @@ struct RevisitedPlace {
   std::mt19937 rng{11};
   test::ViewOptions options;
 
-  RevisitedPlace() {
+  explicit RevisitedPlace(std::optional<SE3> second_map_frame = std::nullopt) {
+    const bool two_maps = second_map_frame.has_value();
+    if (two_maps) drift = *second_map_frame;
     options.max_level = 0;
     const SE3 place(so3::exp(Eigen::Vector3d(0.0, 0.0, 0.3)), Eigen::Vector3d(2.0, 1.0, 1.3));
     std::uniform_real_distribution<double> inc(0.0, 90 * kDeg), az(-std::numbers::pi, std::numbers::pi), depth(2.0, 8.0);
@@ -48,14 +54,15 @@ struct RevisitedPlace {
       KeyFrame kf;
       kf.t = times[k];
       kf.T_world_imu = revisit ? drift * truth[k] : truth[k];
-      if (!ids.empty()) kf.previous = ids.back();
+      Map& into = revisit && two_maps ? second : map;
+      if (!ids.empty() && into.hasKeyFrame(ids.back())) kf.previous = ids.back();
       std::vector<std::vector<int>> seen;
       for (int c = 0; c < 2; ++c) {
         test::SyntheticCameraView view = test::observe(rig, c, truth[k], points, descriptors, rng, options);
         kf.cameras.push_back(view.features);
         seen.push_back(view.truth);
       }
-      const KeyFrameId id = map.addKeyFrame(kf);
+      const KeyFrameId id = into.addKeyFrame(kf);
       ids.push_back(id);
       std::map<int, MapPointId>& visit = revisit ? second_visit : first_visit;
       for (int c = 0; c < 2; ++c) {
@@ -65,9 +72,9 @@ struct RevisitedPlace {
           const Observation o{id, c, static_cast<int>(i)};
           const auto it = visit.find(j);
           if (it == visit.end()) {
-            visit[j] = map.addMapPoint(revisit ? drift * points[j] : points[j], o, rig);
-          } else if (map.mapPoint(it->second).observations.back().keyframe != id) {
-            map.addObservation(it->second, o);
+            visit[j] = into.addMapPoint(revisit ? drift * points[j] : points[j], o, rig);
+          } else if (into.mapPoint(it->second).observations.back().keyframe != id) {
+            into.addObservation(it->second, o);
           }
         }
       }
@@ -76,8 +83,10 @@ struct RevisitedPlace {
 
   std::shared_ptr<const OrbVocabulary> vocabulary() const {
     std::vector<cv::Mat> images;
-    for (const auto& [id, kf] : map.keyFrames()) {
-      for (const CameraFeatures& c : kf.cameras) images.push_back(c.descriptors);
+    for (const Map* m : {&map, &second}) {
+      for (const auto& [id, kf] : m->keyFrames()) {
+        for (const CameraFeatures& c : kf.cameras) images.push_back(c.descriptors);
+      }
     }
     return std::make_shared<const OrbVocabulary>(OrbVocabulary::train(images, {8, 3, 10, 1}));
   }
@@ -93,10 +102,11 @@ TEST(LoopDetector, FindsTheRevisitAndWhereTheKeyFrameIsByTheOldMap) {
   RevisitedPlace s;
   LoopDetector detector(s.vocabulary(), immediate());
   for (const KeyFrameId id : s.ids) detector.add(s.map.keyFrame(id));
-  const std::optional<DetectedLoop> loop = detector.detect(s.map, s.ids[3], s.rig, {});
+  const std::optional<DetectedLoop> loop = detector.detect(s.map, s.ids[3], {}, s.rig, {});
   ASSERT_TRUE(loop) << "candidates " << detector.counts().candidates << ", refused " << detector.counts().refused_geometry
                     << " / " << detector.counts().refused_consistency;
   EXPECT_TRUE(loop->loop == s.ids[0] || loop->loop == s.ids[1]);
+  EXPECT_EQ(loop->loop_map, s.map.id());
   EXPECT_GE(loop->inliers, 40u);
   // By the old map the keyframe is at its true place, 0.4 m and 2 deg from where the drift put it.
   EXPECT_LT((loop->T_world_current_by_loop.translation() - s.truth[3].translation()).norm(), 0.02);
@@ -109,9 +119,9 @@ TEST(LoopDetector, WaitsForConsistentQueries) {
   params.consistent_queries = 2;
   LoopDetector detector(s.vocabulary(), params);
   for (const KeyFrameId id : s.ids) detector.add(s.map.keyFrame(id));
-  EXPECT_FALSE(detector.detect(s.map, s.ids[3], s.rig, {}));
+  EXPECT_FALSE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
   EXPECT_EQ(detector.counts().verifications, 0u);
-  EXPECT_TRUE(detector.detect(s.map, s.ids[3], s.rig, {}));
+  EXPECT_TRUE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
 }
 
 TEST(LoopDetector, LeavesRecentKeyFramesAndImplausibleDifferencesAlone) {
@@ -120,15 +130,48 @@ TEST(LoopDetector, LeavesRecentKeyFramesAndImplausibleDifferencesAlone) {
   recent.min_age_s = 60.0;  // the first visit is only 30 s old
   LoopDetector patient(s.vocabulary(), recent);
   for (const KeyFrameId id : s.ids) patient.add(s.map.keyFrame(id));
-  EXPECT_FALSE(patient.detect(s.map, s.ids[3], s.rig, {}));
+  EXPECT_FALSE(patient.detect(s.map, s.ids[3], {}, s.rig, {}));
   EXPECT_EQ(patient.counts().candidates, 0u);
 
   LoopDetectionParams strict = immediate();
   strict.max_yaw_deg = 1.0;  // the 2 deg of drift is more than this allows
   LoopDetector doubtful(s.vocabulary(), strict);
   for (const KeyFrameId id : s.ids) doubtful.add(s.map.keyFrame(id));
-  EXPECT_FALSE(doubtful.detect(s.map, s.ids[3], s.rig, {}));
+  EXPECT_FALSE(doubtful.detect(s.map, s.ids[3], {}, s.rig, {}));
   EXPECT_GT(doubtful.counts().refused_geometry, 0u);
+}
+
+// Map merging through place recognition: the second visit, a map of its own 70 deg and 7 m away from the
+// first's frame (past every bound a loop within one map has) and only 30 s later in its own clock's
+// terms, finds the first map's place, and where it is in that map's frame.
+TEST(LoopDetector, FindsAnEarlierMapsPlaceAndWhereTheKeyFrameIsInItsFrame) {
+  RevisitedPlace s(SE3(rotationFromYaw(70 * kDeg), Eigen::Vector3d(6.0, -4.0, 0.2)));
+  LoopDetectionParams params = immediate();
+  params.min_age_s = 60.0;  // applies within a map only
+  LoopDetector detector(s.vocabulary(), params);
+  for (const Map* m : {&s.map, &s.second}) {
+    for (const auto& [id, kf] : m->keyFrames()) detector.add(kf);
+  }
+  EXPECT_FALSE(detector.detect(s.second, s.ids[3], {}, s.rig, {})) << "the first map is not searched";
+  const std::optional<DetectedLoop> found = detector.detect(s.second, s.ids[3], {&s.map}, s.rig, {});
+  ASSERT_TRUE(found) << "candidates " << detector.counts().candidates << ", refused "
+                     << detector.counts().refused_geometry << " / " << detector.counts().refused_consistency;
+  EXPECT_EQ(found->loop_map, s.map.id());
+  EXPECT_TRUE(found->loop == s.ids[0] || found->loop == s.ids[1]);
+  EXPECT_LT((found->T_world_current_by_loop.translation() - s.truth[3].translation()).norm(), 0.02);
+  EXPECT_LT(std::abs(wrapAngle(Pose4Dof::fromSE3(found->T_world_current_by_loop * s.truth[3].inverse()).yaw)) / kDeg, 0.2);
+}
+
+TEST(LoopDetector, RefusesAnEarlierMapsPlaceThatWouldTiltTheMap) {
+  // 5.7 deg of roll between the two maps' frames: one of them is not gravity-aligned.
+  RevisitedPlace s(SE3(so3::exp(Eigen::Vector3d(0.1, 0.0, 0.0)) * rotationFromYaw(70 * kDeg), Eigen::Vector3d(6.0, -4.0, 0.2)));
+  const LoopDetectionParams params = immediate();
+  LoopDetector detector(s.vocabulary(), params);
+  for (const Map* m : {&s.map, &s.second}) {
+    for (const auto& [id, kf] : m->keyFrames()) detector.add(kf);
+  }
+  EXPECT_FALSE(detector.detect(s.second, s.ids[3], {&s.map}, s.rig, {}));
+  EXPECT_GT(detector.counts().refused_geometry, 0u);
 }
 
 TEST(LoopDetectionParams, ReadsAndChecksKeys) {

@@ -169,6 +169,13 @@ void readFaults(const ConfigNode& n, FaultParams* f) {
     dark.brightness = d.getInRange("brightness", dark.brightness, 0.0, 1.0);
     f->dark.push_back(dark);
   }
+  for (const ConfigNode& d : n.list("textureless", true)) {
+    TexturelessInterval plain;
+    plain.start_s = d.getInRange("start_s", 0.0, 1e5);
+    plain.duration_s = d.getInRange("duration_s", 0.0, 1e5);
+    plain.contrast = d.getInRange("contrast", plain.contrast, 0.0, 1.0);
+    f->textureless.push_back(plain);
+  }
 }
 
 }  // namespace
@@ -181,6 +188,13 @@ bool FaultParams::isDark(double since_start_s, double* brightness) const {
     }
   }
   return false;
+}
+
+const TexturelessInterval* FaultParams::texturelessAt(double since_start_s) const {
+  for (const TexturelessInterval& t : textureless) {
+    if (since_start_s >= t.start_s && since_start_s < t.start_s + t.duration_s) return &t;
+  }
+  return nullptr;
 }
 
 Scenario loadScenario(const std::string& path) {

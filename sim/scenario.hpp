@@ -120,9 +120,19 @@ struct DarkInterval {
   double duration_s = 0.0;
   double brightness = 0.02;  // what is left of the image: the lights going out, not a black test card
 };
+// Every surface loses its texture for a while (a stretch of fresh plaster and paint all round): only the
+// geometry's edges, the lamps, the openings and the shading are left to track.
+struct TexturelessInterval {
+  double start_s = 0.0;    // after the first frame
+  double duration_s = 0.0;
+  double contrast = 0.0;   // the surfaces' texture contrast meanwhile (appearance.texture_contrast)
+};
 struct FaultParams {
   std::vector<DarkInterval> dark;
+  std::vector<TexturelessInterval> textureless;
   bool isDark(double since_start_s, double* brightness) const;
+  // The textureless interval `since_start_s` falls in, if any.
+  const TexturelessInterval* texturelessAt(double since_start_s) const;
 };
 
 struct InitPoseError {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <memory>
 
 #include "core/io/json_file.hpp"
 #include "core/io/tum.hpp"
@@ -105,6 +106,14 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     RenderOptions render_options;
     render_options.threads = options.threads;
     const SiteRenderer renderer(site.model, site.rig.rig.cameras, scenario.appearance, scenario.seed, render_options);
+    // One renderer per textureless interval: the same site with its surfaces' texture turned down.
+    std::vector<std::unique_ptr<SiteRenderer>> plain_renderers;
+    for (const TexturelessInterval& plain : scenario.faults.textureless) {
+      AppearanceParams appearance = scenario.appearance;
+      appearance.texture_contrast = plain.contrast;
+      plain_renderers.push_back(
+          std::make_unique<SiteRenderer>(site.model, site.rig.rig.cameras, appearance, scenario.seed, render_options));
+    }
     const double scale = scenario.rig.resolution_scale;
     const int threshold = static_cast<int>(kVisiblePixelsAtHalfScale * scale * scale / 0.25);
     std::future<void> pending;
@@ -112,9 +121,13 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
       std::vector<RenderedView> views;
       std::vector<int> seen(site.model.wall_runs.size(), 0);
       double brightness = 1.0;
-      const bool dark = scenario.faults.isDark(site.frame_times[f] - site.frame_times.front(), &brightness);
+      const double since_start = site.frame_times[f] - site.frame_times.front();
+      const bool dark = scenario.faults.isDark(since_start, &brightness);
+      const TexturelessInterval* plain = scenario.faults.texturelessAt(since_start);
+      const SiteRenderer& frame_renderer =
+          plain ? *plain_renderers[static_cast<std::size_t>(plain - scenario.faults.textureless.data())] : renderer;
       for (std::size_t c = 0; c < cameras; ++c) {
-        views.push_back(renderSiteFrame(site, renderer, c, f));
+        views.push_back(renderSiteFrame(site, frame_renderer, c, f));
         if (dark) views.back().image.convertTo(views.back().image, -1, brightness);
         for (std::size_t r = 0; r < seen.size(); ++r) seen[r] = dark ? seen[r] : std::max(seen[r], views.back().wall_run_pixels[r]);
       }

@@ -25,6 +25,7 @@ struct CameraRays {
   std::vector<Eigen::Vector3f> bearings;   // row-major, zero for masked pixels
   std::vector<float> vignette;             // 0 for masked pixels
   std::vector<float> pixel_angle;          // angle between neighbouring pixels' bearings (rad)
+  double centre_pixel_angle = 0.0;         // the same at the principal point (1 / focal length)
 };
 
 CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
@@ -33,6 +34,7 @@ CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
   rays.height = camera.model->height();
   rays.bearings.assign(static_cast<std::size_t>(rays.width) * rays.height, Eigen::Vector3f::Zero());
   rays.vignette.assign(rays.bearings.size(), 0.0f);
+  rays.centre_pixel_angle = 1.0 / camera.model->parameters().front();
   const double max_angle = camera.model->maxIncidenceAngle();
   for (int v = 0; v < rays.height; ++v) {
     for (int u = 0; u < rays.width; ++u) {
@@ -52,13 +54,21 @@ CameraRays precomputeRays(const RigCamera& camera, double vignetting) {
       const std::size_t i = static_cast<std::size_t>(v) * rays.width + u;
       const std::size_t neighbour = u + 1 < rays.width ? i + 1 : i - 1;
       if (rays.vignette[i] <= 0.0f || rays.vignette[neighbour] <= 0.0f) {
-        rays.pixel_angle[i] = 1.0f / static_cast<float>(camera.model->parameters().front());
+        rays.pixel_angle[i] = static_cast<float>(rays.centre_pixel_angle);
         continue;
       }
       rays.pixel_angle[i] = std::acos(std::clamp(rays.bearings[i].dot(rays.bearings[neighbour]), -1.0f, 1.0f));
     }
   }
   return rays;
+}
+
+// Sub-exposures enough that the view turns by about a pixel between two of them, so a fast turn smears
+// the image rather than printing a few sharp copies of it; at least 4 (walking blurs by a few pixels) and
+// at most 32 (ours: a 20 ms exposure of a 470 deg/s turn smears ~24 px at the demo's resolution).
+int subExposures(const CameraRays& rays, const SE3& start, const SE3& end) {
+  const double turn = Eigen::AngleAxisd(start.rotation().transpose() * end.rotation()).angle();
+  return std::clamp(static_cast<int>(std::ceil(turn / rays.centre_pixel_angle)), 4, 32);
 }
 
 // The plan extent of the site's geometry.
@@ -173,7 +183,9 @@ RenderedView SiteRenderer::render(std::size_t camera_index, const SE3& T_world_c
   cv::Mat labels(height, width, CV_8UC1, cv::Scalar(coco::kVoid));
 
   // Motion blur averages sub-exposures along the pose change (linear in translation, slerp in rotation).
-  const int sub_samples = (T_world_cam_end && impl.params.motion_blur_exposure_s > 0) ? 4 : 1;
+  const int sub_samples = (T_world_cam_end && impl.params.motion_blur_exposure_s > 0)
+                              ? subExposures(rays, T_world_cam, *T_world_cam_end)
+                              : 1;
   std::vector<Eigen::Matrix3f> rotations;
   std::vector<Eigen::Vector3f> origins;
   for (int k = 0; k < sub_samples; ++k) {

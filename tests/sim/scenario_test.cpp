@@ -95,6 +95,20 @@ TEST(Scenario, DarkIntervalsDarkenTheirFramesOnly) {
   EXPECT_NE(message.find("duration_s"), std::string::npos) << message;
 }
 
+TEST(Scenario, TexturelessIntervalsAreReadAndFound) {
+  const Scenario s = loadScenario(writeScenario("floorplan: plan.png\ntrajectory: {tour: {}}\n" + kRig +
+                                                "faults: {textureless: [{start_s: 8, duration_s: 2, contrast: 0.1}]}\n"));
+  ASSERT_EQ(s.faults.textureless.size(), 1u);
+  EXPECT_EQ(s.faults.texturelessAt(7.99), nullptr);
+  ASSERT_NE(s.faults.texturelessAt(8.0), nullptr);
+  EXPECT_DOUBLE_EQ(s.faults.texturelessAt(9.9)->contrast, 0.1);
+  EXPECT_EQ(s.faults.texturelessAt(10.0), nullptr);
+  const std::string message = errorOf(writeScenario("floorplan: plan.png\ntrajectory: {tour: {}}\n" + kRig +
+                                                    "faults: {textureless: [{start_s: 8, duration_s: 1, contrast: 2}]}\n"));
+  EXPECT_NE(message.find("faults.textureless"), std::string::npos) << message;
+  EXPECT_NE(message.find("contrast"), std::string::npos) << message;
+}
+
 TEST(Scenario, BuiltinNamesResolveAndUnknownNamesFail) {
   EXPECT_EQ(resolveScenarioPath("demo", kScenarioDir), kScenarioDir + "/demo.yaml");
   EXPECT_THROW(resolveScenarioPath("no_such_scenario", kScenarioDir), Error);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,6 +73,46 @@ TEST(Simulation, DemoWritesADatasetTheReaderOpensWithoutSharedData) {
   for (const auto& wall : walls["walls"]) visible += wall["visible"].get<bool>();
   EXPECT_GT(visible, 0);
   EXPECT_TRUE(walls["walls"][0].contains("plan_face"));
+}
+
+// The textureless fault: the frames of its interval lose the surfaces' texture (less image detail than
+// the same frames textured), the frames outside it are exactly those of the sequence without the fault.
+TEST(Simulation, ATexturelessIntervalPlainsItsFramesOnly) {
+  const std::string dir = test::scratchDir();
+  SimulateOptions options;
+  options.threads = 2;
+  options.scenario = tinyDemo(dir);
+  options.out_dir = dir + "/textured";
+  simulateToDataset(options);
+  std::ofstream(dir + "/plain.yaml") << "base: tiny_demo.yaml\nfaults: {textureless: [{start_s: 2.0, duration_s: 2.0}]}\n";
+  options.scenario = dir + "/plain.yaml";
+  options.out_dir = dir + "/plain";
+  simulateToDataset(options);
+  const AslDataset textured = AslDataset::open(dir + "/textured");
+  const AslDataset plain = AslDataset::open(dir + "/plain");
+  ASSERT_EQ(textured.images(0).size(), plain.images(0).size());
+  const auto detail = [](const cv::Mat& image) {
+    cv::Mat laplacian;
+    cv::Laplacian(image, laplacian, CV_64F);
+    cv::Scalar mean, sigma;
+    cv::meanStdDev(laplacian, mean, sigma);
+    return sigma[0];
+  };
+  const double t0 = static_cast<double>(textured.images(0).front().t_ns) * 1e-9;
+  int inside = 0;
+  for (std::size_t f = 0; f < plain.images(0).size(); ++f) {
+    const double since = static_cast<double>(plain.images(0)[f].t_ns) * 1e-9 - t0;
+    for (const std::size_t camera : {0u, 1u}) {
+      const cv::Mat a = textured.loadImage(camera, f), b = plain.loadImage(camera, f);
+      if (since >= 2.0 && since < 4.0) {
+        EXPECT_LT(detail(b), detail(a)) << "frame " << f << " camera " << camera;
+        inside += camera == 0;
+      } else {
+        EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "frame " << f << " camera " << camera;
+      }
+    }
+  }
+  EXPECT_EQ(inside, 30);  // 2 s at 15 Hz
 }
 
 TEST(Simulation, SameSeedSameDataAndSeedOverrideChangesIt) {

@@ -119,6 +119,34 @@ TEST(SiteRenderer, OutputIsBitIdenticalForAnyThreadCount) {
   }
 }
 
+// Sum of squared differences between horizontal neighbours in the middle of the image (away from the
+// image circle's rim, which no turn moves): what a smear of the image lowers by its length (an edge
+// spread over n pixels keeps 1/n of it), where a few sharp copies of the image keep 1/copies.
+double horizontalGradientEnergy(const cv::Mat& image) {
+  cv::Mat dx;
+  cv::Sobel(image(cv::Rect(image.cols / 4, image.rows / 4, image.cols / 2, image.rows / 2)), dx, CV_64F, 1, 0, 1);
+  return dx.dot(dx);
+}
+
+// A 30 deg turn during the exposure (a whip turn: 1500 deg/s over 20 ms) smears the image over ~18 px
+// at this resolution (1.7 deg a pixel): its horizontal gradient energy falls to a small fraction of the
+// sharp image's, well below what four sharp copies of it keep.
+TEST(SiteRenderer, AFastTurnSmearsTheImageRatherThanCopyingIt) {
+  const Room room = makeRoom();
+  AppearanceParams appearance;
+  appearance.noise_sigma = 0.0;  // sensor noise would add gradients to both alike
+  appearance.shot_noise = 0.0;
+  appearance.motion_blur_exposure_s = 0.02;
+  const SiteRenderer renderer(room.model, room.rig.rig.cameras, appearance, 1, {1});
+  const SE3 start = cameraInRoom(0.5);
+  const SE3 end = cameraInRoom(0.5 + 30.0 * M_PI / 180.0);
+  const double sharp = horizontalGradientEnergy(renderer.render(0, start, 0).image);
+  const double blurred = horizontalGradientEnergy(renderer.render(0, start, 0, &end).image);
+  EXPECT_LT(blurred, 0.1 * sharp) << blurred / sharp;  // 0.066 (four copies: 0.142)
+  // A still camera is not blurred by a blur setting.
+  EXPECT_EQ(cv::norm(renderer.render(0, start, 0).image, renderer.render(0, start, 0, &start).image, cv::NORM_INF), 0.0);
+}
+
 TEST(SiteRenderer, LabelNoiseChangesSomeButFewLabels) {
   const Room room = makeRoom();
   AppearanceParams clean;

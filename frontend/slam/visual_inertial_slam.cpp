@@ -598,8 +598,9 @@ KeyFrameId VisualInertialSlam::insertKeyFrame(Map& map, const RigFrame& frame, c
 }
 
 // Three steps, each under the map's lock (tracking's frames run between them): new points, culling
-// and fusion; local BA, which reads the map, solves holding no lock and writes back, dropping its
-// solution when a plan correction moved the map meanwhile; the IMU initialization or refinement.
+// and fusion; local BA (and the full BA a loop asked for), which reads the map, solves holding no lock
+// and writes back, dropping its solution when a plan correction or a loop moved the map meanwhile; the
+// IMU initialization or refinement, keyframe culling and the loop step.
 void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
   const auto started = std::chrono::steady_clock::now();
   struct AddTime {
@@ -654,6 +655,13 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
     }
   } catch (const Error& e) {
     spdlog::debug("local BA skipped: {}", e.what());
+  }
+  // The full BA after a loop or a merge, solved holding no lock as the local BA is (it takes seconds on
+  // a long map, and tracking goes on meanwhile); tried again at the next keyframe when the map moved.
+  if (global_ba_pending_.exchange(false)) {
+    const std::size_t before_ba = map_moves_.load();
+    const UnlockedSolve unlocked_ba{[&] { return map_moves_.load() == before_ba; }};
+    if (fullInertialBundleAdjustment(map, keyframe, &unlocked_ba).discarded) global_ba_pending_ = true;
   }
 
   const std::unique_lock lock(map.mutex());
@@ -742,7 +750,7 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   }
   spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f} (IMU sigma(log s) {:.3f}), |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
                 inertial_init_time_, result.scale, result.imu_log_scale_sigma, result.bias.gyro.norm(), result.bias.accel.norm());
-  fullInertialBundleAdjustment(map);
+  fullInertialBundleAdjustment(map, *last_keyframe_);
   // A seeded map is merged once its scale is the IMU's: the merged map is no longer rescaled.
   if (lost_map_ && !scale_from_seed_) merge_pending_ = true;
 }
@@ -800,7 +808,7 @@ void VisualInertialSlam::checkSeededScale(Map& map, KeyFrameId keyframe) {
   const double t = map.keyFrame(keyframe).t;
   if (t - last_scale_check_t_ < params_.seeded_scale_check_interval_s) return;
   last_scale_check_t_ = t;
-  if (rescaleByImu(map, keyFrameChain(map, keyframe, map.keyFrames().size()))) fullInertialBundleAdjustment(map);
+  if (rescaleByImu(map, keyFrameChain(map, keyframe, map.keyFrames().size()))) fullInertialBundleAdjustment(map, *last_keyframe_);
 }
 
 // Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
@@ -849,7 +857,7 @@ InertialInitInput VisualInertialSlam::inertialInput(const Map& map, const std::v
 void VisualInertialSlam::refineInertial(Map& map) {
   const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
   if (params_.refine_scale && chain.size() >= 3) rescaleByImu(map, chain);
-  fullInertialBundleAdjustment(map);
+  fullInertialBundleAdjustment(map, *last_keyframe_);
 }
 
 bool VisualInertialSlam::rescaleAllowed(const Map& map) const {
@@ -858,13 +866,21 @@ bool VisualInertialSlam::rescaleAllowed(const Map& map) const {
   return !on_plan && !map_frame_held_;
 }
 
-void VisualInertialSlam::fullInertialBundleAdjustment(Map& map) {
+LocalBundleAdjustmentSummary VisualInertialSlam::fullInertialBundleAdjustment(Map& map, KeyFrameId newest,
+                                                                              const UnlockedSolve* unlocked) {
   LocalBundleAdjustmentParams params = params_.local_ba;
   params.max_iterations = params_.full_ba_iterations;
-  const LocalBundleAdjustmentSummary s =
-      localInertialBundleAdjustment(map, keyFrameChain(map, *last_keyframe_, map.keyFrames().size()), rig_, params);
-  spdlog::debug("full inertial BA: {} keyframes, {} points, {} observations ({} removed), cost {:.1f} -> {:.1f}",
-                s.keyframes_optimized, s.points, s.observations, s.observations_removed, s.initial_cost, s.final_cost);
+  std::vector<KeyFrameId> chain;
+  {
+    std::shared_lock lock(map.mutex(), std::defer_lock);
+    if (unlocked) lock.lock();  // else the caller holds the unique lock
+    chain = keyFrameChain(map, newest, map.keyFrames().size());
+  }
+  const LocalBundleAdjustmentSummary s = localInertialBundleAdjustment(map, chain, rig_, params, unlocked);
+  spdlog::debug("full inertial BA: {} keyframes, {} points, {} observations ({} removed), cost {:.1f} -> {:.1f}{}",
+                s.keyframes_optimized, s.points, s.observations, s.observations_removed, s.initial_cost, s.final_cost,
+                s.discarded ? " (discarded: the map moved)" : "");
+  return s;
 }
 
 void VisualInertialSlam::resetMap() {

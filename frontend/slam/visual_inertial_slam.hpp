@@ -268,7 +268,9 @@ class VisualInertialSlam {
   void startMapAt(std::size_t first_index, double first_t, KeyFrameId first, std::size_t last_index,
                   double last_t, KeyFrameId last, std::size_t points);
   void cullKeyFrames(Map& map, KeyFrameId keyframe);
-  void fullInertialBundleAdjustment(Map& map);
+  // Every keyframe of `newest`'s IMU chain; without `unlocked` the caller holds the map's unique lock.
+  LocalBundleAdjustmentSummary fullInertialBundleAdjustment(Map& map, KeyFrameId newest,
+                                                            const UnlockedSolve* unlocked = nullptr);
   void resetMap();
   // Once the new map is inertial, moves it into the map given up before it (tracking's thread, with
   // local mapping idle).

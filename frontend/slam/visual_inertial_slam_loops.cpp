@@ -16,7 +16,6 @@ namespace mvp {
 
 void VisualInertialSlam::detectLoop(Map& map, KeyFrameId keyframe) {
   const auto started = std::chrono::steady_clock::now();
-  if (global_ba_pending_.exchange(false)) fullInertialBundleAdjustment(map);
   if (!map.hasKeyFrame(keyframe)) return;
   loop_detector_->add(map.keyFrame(keyframe));
   // A loop needs the map metric and gravity-aligned (its correction has 4 DoF), and one correction at a

@@ -6,7 +6,8 @@
 //
 // After every keyframe's fit the confirmed walls W_s, with their per-keyframe measurements, go out on the
 // topic `walls` (for the plan integration). When the plan integration moves keyframes (plan_correction),
-// the walls move with their best-supported keyframe; the plan faces it matched (wall_matches) are written
+// or a loop the SLAM closed did (a view's loops_closed grew), the walls move with their best-supported
+// keyframe; the plan faces it matched (wall_matches) are written
 // with the walls. At the end, each wall is carried by how its best-supported keyframe moved between its
 // fit and the final estimate (keyframe_poses, already in the trajectory's frame, the plan's when
 // anchored) and written to `file` (walls.json) in the run folder.
@@ -107,6 +108,7 @@ class WallDetectionModule : public Module {
             {"walls_confirmed", confirmed_},
             {"walls_given_up_with_their_map", walls_given_up_},
             {"walls_not_carried", walls_not_carried_},
+            {"carried_through_loops", loop_carries_},
             {"time_labels_s", time_labels_s_},
             {"time_fitting_s", time_fitting_s_}};
   }
@@ -129,6 +131,7 @@ class WallDetectionModule : public Module {
       fit_poses_.clear();
     }
     map_ = view.map;
+    if (view.keyframe && view.loops_closed > loops_seen_) carryThroughLoops(view);
     detector_->mergePoints(view.merged_points);
     if (label_rate_hz_ <= 0.0 || !last_labelled_ || view.t - *last_labelled_ >= 0.9 / label_rate_hz_) {
       label(view);
@@ -160,6 +163,23 @@ class WallDetectionModule : public Module {
     const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, keyframes);
     detector_->carry(deltas);
     for (const auto& [id, delta] : deltas) fit_poses_[id] = delta * fit_poses_[id];
+  }
+
+  // A loop closed since the last keyframe view moved keyframes all over the map: each wall follows its
+  // best-supported keyframe, as after a plan correction, so what goes to the association is in the
+  // corrected frame (walls away from the rig are not refitted).
+  void carryThroughLoops(const MapViewMessage& view) {
+    loops_seen_ = view.loops_closed;
+    const std::map<std::uint64_t, SE3> now(view.keyframe_poses.begin(), view.keyframe_poses.end());
+    std::map<std::uint64_t, SE3> deltas;
+    for (auto& [id, pose] : fit_poses_) {
+      const auto moved = now.find(id);
+      if (moved == now.end()) continue;
+      deltas[id] = moved->second * pose.inverse();
+      pose = moved->second;
+    }
+    detector_->carry(deltas);
+    ++loop_carries_;
   }
 
   void label(const MapViewMessage& view) {
@@ -246,6 +266,8 @@ class WallDetectionModule : public Module {
   std::optional<double> last_labelled_;
   std::map<std::pair<std::int64_t, int>, cv::Mat> images_;  // (stamp, camera), oldest first
   std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
+  std::size_t loops_seen_ = 0;    // the SLAM's loop corrections the walls were carried through
+  std::size_t loop_carries_ = 0;
   std::map<std::uint64_t, double> keyframe_stamps_s_;  // keyframe -> its cam0 stamp
   std::shared_ptr<const KeyFramePosesMessage> final_poses_;
   std::map<int, WallMatchMessage> matches_;  // wall id -> the plan face the plan integration matched

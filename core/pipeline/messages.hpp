@@ -73,6 +73,9 @@ struct MapViewMessage : Message {
   // plan_correction messages the SLAM had received when it made this view: a follower that sent more
   // knows the view predates the rest.
   std::size_t plan_corrections_received = 0;
+  // Loop corrections the SLAM had written back when it made this view: one more moved keyframes all
+  // over the map, and a follower that placed things by keyframe poses moves them with the keyframes.
+  std::size_t loops_closed = 0;
 };
 
 // The wall as one keyframe measured it, n_b . p_b = d_b in that keyframe's body (IMU) frame.

@@ -522,6 +522,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   map_view_->inertial = viewsInertial();
   map_view_->scale_settled = scaleSettled();
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
+  map_view_->loops_closed = counters_.loops_closed;
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
                                                               : localPoints(map)) {

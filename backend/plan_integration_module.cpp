@@ -288,7 +288,8 @@ class PlanIntegrationModule : public Module {
     for (const CorrectedTarget& target : aligned.targets) {
       const std::uint64_t id = ids[target.keyframe];
       fresh.insert(id);
-      correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal}});
+      correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal},
+                                    face.wall_class == WallClass::Exterior});
       StoredCorrection& stored = stored_[id];  // its `keyframe` index is set when it is used
       stored.target = target.target;
       stored.wall_normals = mergeWallNormals(stored.wall_normals, {target.wall_normal}, propagation_.parallel_dot);

@@ -116,6 +116,7 @@ struct PlanPriorTarget {
   std::uint64_t keyframe = 0;
   SE3 target;
   std::vector<Eigen::Vector3d> normals;
+  bool exterior = false;  // from a match to an exterior face (the paper's Step 3 takes only these into loops)
 };
 
 // Topic "plan_correction": the plan integration's write-back (t = IMU clock). Every keyframe from

@@ -14,6 +14,7 @@ LoopCorrectionParams LoopCorrectionParams::fromConfig(const ConfigNode& node) {
   p.strong_covisibility = node.getInRange<int>("strong_covisibility", p.strong_covisibility, 1, 100000);
   p.loop_sigma_yaw_rad = node.getInRange<double>("loop_sigma_yaw_rad", p.loop_sigma_yaw_rad, 1e-9, 10.0);
   p.loop_sigma_m = node.getInRange<double>("loop_sigma_m", p.loop_sigma_m, 1e-9, 100.0);
+  p.exterior_priors_only = node.get<bool>("exterior_priors_only", p.exterior_priors_only);
   return p;
 }
 
@@ -37,7 +38,7 @@ LoopSolution solveLoopCorrection(const Map& map, const std::vector<LoopEdge>& lo
     for (const auto& [other, shared] : map.covisibleKeyFrames(id, params.strong_covisibility)) {
       if (other < id && linked.emplace(other, id).second) edge(other, id);
     }
-    if (kf.plan_prior) problem.plan_targets.push_back({index.at(id), kf.plan_prior->target, kf.plan_prior->normals});
+    if (kf.plan_prior && (kf.plan_prior->exterior || !params.exterior_priors_only)) problem.plan_targets.push_back({index.at(id), kf.plan_prior->target, kf.plan_prior->normals});
   }
   for (const LoopEdge& loop : loops) {
     if (!map.hasKeyFrame(loop.loop) || !map.hasKeyFrame(loop.current)) continue;  // culled since

@@ -29,8 +29,11 @@ struct LoopCorrectionParams {
   // Ours: the verified pose holds to the relocalization's accuracy, ~1 cm and 0.1 deg with 40+ inliers.
   double loop_sigma_yaw_rad = 0.002;
   double loop_sigma_m = 0.02;
+  // The paper's Step 3: of the keyframes' plan priors only those from exterior walls enter the essential
+  // graph (an exterior face is built where planned; an interior one may be off by centimetres).
+  bool exterior_priors_only = true;
 
-  // Keys: the RelativeEdgeSigmas keys, strong_covisibility, loop_sigma_yaw_rad, loop_sigma_m.
+  // Keys: the RelativeEdgeSigmas keys, strong_covisibility, loop_sigma_yaw_rad, loop_sigma_m, exterior_priors_only.
   static LoopCorrectionParams fromConfig(const ConfigNode& node);
 };
 

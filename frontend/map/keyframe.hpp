@@ -32,6 +32,7 @@ struct KeyFrame {
   struct PlanPrior {
     SE3 target;
     std::vector<Eigen::Vector3d> normals;
+    bool exterior = false;  // one of its corrections came from an exterior wall
   };
   std::optional<PlanPrior> plan_prior;
 

@@ -14,7 +14,8 @@ constexpr double kParallelDot = 0.9;
 
 void mergePrior(KeyFrame& keyframe, const PlanPriorTarget& prior) {
   const std::vector<Eigen::Vector3d> earlier = keyframe.plan_prior ? keyframe.plan_prior->normals : std::vector<Eigen::Vector3d>{};
-  keyframe.plan_prior = KeyFrame::PlanPrior{prior.target, mergeWallNormals(earlier, prior.normals, kParallelDot)};
+  const bool exterior = prior.exterior || (keyframe.plan_prior && keyframe.plan_prior->exterior);
+  keyframe.plan_prior = KeyFrame::PlanPrior{prior.target, mergeWallNormals(earlier, prior.normals, kParallelDot), exterior};
 }
 
 }  // namespace

@@ -135,6 +135,8 @@ TEST_F(PlanIntegrationModuleTest, ACommittedMatchMovesTheDriftedKeyframesOntoThe
   const auto& correction = static_cast<const PlanCorrectionMessage&>(*out.sent["plan_correction"].front());
   EXPECT_EQ(correction.map, 1u);
   EXPECT_FALSE(correction.priors.empty());
+  // The room's walls are the building's outer walls: the priors say so (the essential graph takes only these).
+  for (const PlanPriorTarget& prior : correction.priors) EXPECT_TRUE(prior.exterior);
   std::vector<std::uint64_t> ids;
   for (int k = 0; k < kKeyframes; ++k) ids.push_back(static_cast<std::uint64_t>(k));
   const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, ids);

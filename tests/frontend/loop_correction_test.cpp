@@ -93,7 +93,7 @@ TEST(LoopCorrection, KeepsRollAndPitchAndThePlanTargets) {
                            middle.T_world_imu.translation());
   const Eigen::Matrix3d tilt_before = splitYawTilt(middle.T_world_imu.rotation()).tilt;
   const SE3 target = circle.truth[20];
-  middle.plan_prior = KeyFrame::PlanPrior{target, {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}};
+  middle.plan_prior = KeyFrame::PlanPrior{target, {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}, true};
 
   applyLoopSolution(circle.map, solveLoopCorrection(circle.map, {circle.exactLoop()}, LoopCorrectionParams{}));
   const KeyFrame& moved = circle.map.keyFrame(circle.ids[20]);
@@ -101,6 +101,22 @@ TEST(LoopCorrection, KeepsRollAndPitchAndThePlanTargets) {
   // The target is where the plan puts the keyframe: it pulls it there and does not move itself.
   EXPECT_LT((moved.plan_prior->target.translation() - target.translation()).norm(), 1e-12);
   EXPECT_LT((moved.T_world_imu.translation() - target.translation()).norm(), 0.1);
+}
+
+// The paper's Step 3: a prior from an interior wall stays out of the essential graph unless asked for.
+TEST(LoopCorrection, TakesOnlyExteriorWallPriorsUnlessToldOtherwise) {
+  DriftedCircle circle;
+  const SE3 solved_without = solveLoopCorrection(circle.map, {circle.exactLoop()}, LoopCorrectionParams{}).after.at(circle.ids[20]);
+  KeyFrame& middle = circle.map.keyFrame(circle.ids[20]);
+  const SE3 target(circle.truth[20].rotation(), circle.truth[20].translation() + Eigen::Vector3d(0.5, 0.5, 0.0));
+  middle.plan_prior = KeyFrame::PlanPrior{target, {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}, false};
+  const SE3 interior_left_out = solveLoopCorrection(circle.map, {circle.exactLoop()}, LoopCorrectionParams{}).after.at(circle.ids[20]);
+  EXPECT_LT((interior_left_out.translation() - solved_without.translation()).norm(), 1e-9);
+  LoopCorrectionParams every_prior;
+  every_prior.exterior_priors_only = false;
+  const SE3 interior_in = solveLoopCorrection(circle.map, {circle.exactLoop()}, every_prior).after.at(circle.ids[20]);
+  EXPECT_LT((interior_in.translation() - target.translation()).norm(),
+            (solved_without.translation() - target.translation()).norm() - 0.1);
 }
 
 TEST(LoopCorrection, AKeyFrameMadeAfterTheSolveMovesWithTheNewestSolvedOne) {

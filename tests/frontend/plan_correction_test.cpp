@@ -98,6 +98,23 @@ TEST(PlanCorrection, ASecondWallAddsItsNormalAndAParallelOneReplacesIt) {
   EXPECT_EQ(s.map.keyFrame(s.b).plan_prior->normals.size(), 2u);
 }
 
+TEST(PlanCorrection, AKeyFrameOnceCorrectedByAnExteriorWallStaysAnExteriorOne) {
+  Scene s;
+  const SE3 pose = s.map.keyFrame(s.b).T_world_imu;
+  PlanCorrectionMessage correction;
+  correction.map = 1;
+  correction.keyframes.push_back({s.b, pose, pose});
+  correction.priors.push_back({s.b, pose, {Eigen::Vector3d::UnitY()}, false});
+  applyPlanCorrection(s.map, correction);
+  EXPECT_FALSE(s.map.keyFrame(s.b).plan_prior->exterior);
+  correction.priors.front() = {s.b, pose, {Eigen::Vector3d::UnitX()}, true};
+  applyPlanCorrection(s.map, correction);
+  EXPECT_TRUE(s.map.keyFrame(s.b).plan_prior->exterior);
+  correction.priors.front() = {s.b, pose, {Eigen::Vector3d::UnitY()}, false};  // then an interior one again
+  applyPlanCorrection(s.map, correction);
+  EXPECT_TRUE(s.map.keyFrame(s.b).plan_prior->exterior);
+}
+
 TEST(PlanCorrection, ACorrectionForAnotherMapIsIgnored) {
   Scene s;
   PlanCorrectionMessage correction;

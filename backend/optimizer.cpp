@@ -2,6 +2,7 @@
 
 #include <ceres/solver.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -52,6 +53,33 @@ ceres::Manifold* Optimizer::manifoldFor(Key key, const VariableType& type) {
   return slot.get();
 }
 
+void Optimizer::copyIntoArena(const FactorGraph& graph, const Values& values) {
+  // Ceres orders the blocks of an elimination group by their address, and the order of the Schur
+  // complement's sums follows. One buffer, filled in the order the factors first use the variables, makes
+  // that order (and so every bit of the solution) independent of where the heap put each variable.
+  arena_offsets_.clear();
+  std::size_t size = 0;
+  for (const auto& [id, factor] : graph.factors()) {
+    for (const Key& key : factor->keys()) {
+      if (!values.contains(key) || arena_offsets_.count(key)) continue;
+      arena_offsets_[key] = size;
+      size += static_cast<std::size_t>(values.type(key).ambient_size);
+    }
+  }
+  arena_.assign(size, 0.0);
+  for (const auto& [key, offset] : arena_offsets_) {
+    const double* source = values.data(key);
+    std::copy(source, source + values.type(key).ambient_size, arena_.begin() + static_cast<std::ptrdiff_t>(offset));
+  }
+}
+
+void Optimizer::copyOutOfArena(Values& values) const {
+  for (const auto& [key, offset] : arena_offsets_) {
+    const auto first = arena_.begin() + static_cast<std::ptrdiff_t>(offset);
+    std::copy(first, first + values.type(key).ambient_size, values.data(key));
+  }
+}
+
 void Optimizer::build(const FactorGraph& graph, Values& values) {
   ceres::Problem::Options problem_options;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -61,6 +89,7 @@ void Optimizer::build(const FactorGraph& graph, Values& values) {
   for (const Key& key : graph.fixedKeys()) {
     if (!values.contains(key)) throw Error("optimizer", key.str(), "fixed variable " + key.str() + " is not in the values");
   }
+  copyIntoArena(graph, values);
   for (const auto& [id, factor] : graph.factors()) {
     std::unique_ptr<ceres::CostFunction> cost = factor->costFunction();
     const std::vector<int32_t>& sizes = cost->parameter_block_sizes();
@@ -81,7 +110,7 @@ void Optimizer::build(const FactorGraph& graph, Values& values) {
                     "key " + key.str() + " is a '" + type.name + "' of " + std::to_string(type.ambient_size) +
                         " numbers, the factor expects " + std::to_string(sizes[k]));
       }
-      double* data = values.data(key);
+      double* data = arena_.data() + arena_offsets_.at(key);
       if (!blocks_.count(key)) {
         problem_->AddParameterBlock(data, type.ambient_size, manifoldFor(key, type));
         if (graph.isFixed(key)) {
@@ -124,6 +153,7 @@ OptimizationSummary Optimizer::optimize(const FactorGraph& graph, Values& values
   if (isSchur(options.linear_solver_type)) setSchurOrdering(graph, &options);
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(options, problem_.get(), &ceres_summary);
+  copyOutOfArena(values);
   OptimizationSummary summary;
   summary.initial_cost = ceres_summary.initial_cost;
   summary.final_cost = ceres_summary.final_cost;

@@ -37,8 +37,8 @@ class Optimizer {
   explicit Optimizer(OptimizerOptions options = {});
   ~Optimizer();
 
-  // Optimizes `values` in place. The problem is kept (pointing at `values`) for marginalCovariance()
-  // until the next optimize(); `values` must outlive those calls and keep its variables.
+  // Optimizes `values` in place. The problem (on the optimizer's own copy of the variables) is kept for
+  // marginalCovariance() until the next optimize().
   OptimizationSummary optimize(const FactorGraph& graph, Values& values);
 
   // Tangent-space covariance of `key` (ceres::Covariance) at the last solution. Throws mvp::Error when
@@ -51,10 +51,14 @@ class Optimizer {
   void build(const FactorGraph& graph, Values& values);
   ceres::Manifold* manifoldFor(Key key, const VariableType& type);
   void setSchurOrdering(const FactorGraph& graph, ceres::Solver::Options* options) const;
+  void copyIntoArena(const FactorGraph& graph, const Values& values);
+  void copyOutOfArena(Values& values) const;
 
   OptimizerOptions options_;
   std::unique_ptr<ceres::Problem> problem_;
   std::map<const VariableType*, std::unique_ptr<ceres::Manifold>> manifolds_;
+  std::vector<double> arena_;  // the variables the problem solves, in the order the factors first use them
+  std::map<Key, std::size_t> arena_offsets_;
   std::map<Key, double*> blocks_;
   std::set<Key> fixed_;
 };

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
+#include <vector>
 
 #include "backend/optimizer.hpp"
 #include "core/geometry/so3.hpp"
@@ -69,6 +71,32 @@ TEST(SyntheticBundleAdjustment, ConvergesToGroundTruthFromANoisyStart) {
               point_errors.size(), ba.observations, summary.iterations, summary.solve_time_s, summary.report.c_str());
   std::printf("  worst position %.4f m, rotation %.5f rad, velocity %.4f m/s, median point %.4f m\n", worst_position,
               worst_rotation, worst_velocity, median_point);
+}
+
+// Ceres orders an elimination group by address; the solution must not follow the heap. The same start is
+// laid out twice, the second time with its variables allocated in reverse and spaced apart.
+TEST(SyntheticBundleAdjustment, TheSolutionDoesNotDependOnWhereTheHeapPutTheVariables) {
+  test::SyntheticBundleAdjustment ba = test::makeSyntheticBundleAdjustment(12, 300);
+  Values forward = ba.start, reversed;
+  std::vector<Key> keys = ba.start.keys();
+  std::reverse(keys.begin(), keys.end());
+  std::vector<std::unique_ptr<double[]>> spacers;
+  for (const Key& key : keys) {
+    spacers.push_back(std::make_unique<double[]>(16 + spacers.size() % 7));
+    reversed.insert(key, ba.start.type(key), ba.start.data(key));
+  }
+  OptimizerOptions options;
+  options.linear_solver = ceres::SPARSE_SCHUR;
+  options.max_iterations = 20;
+  options.threads = 1;
+  ASSERT_TRUE(Optimizer(options).optimize(ba.graph, forward).usable);
+  ASSERT_TRUE(Optimizer(options).optimize(ba.graph, reversed).usable);
+  for (const Key& key : ba.start.keys()) {
+    const int size = ba.start.type(key).ambient_size;
+    for (int i = 0; i < size; ++i) {
+      ASSERT_EQ(forward.data(key)[i], reversed.data(key)[i]) << key.str() << "[" << i << "]";
+    }
+  }
 }
 
 }  // namespace

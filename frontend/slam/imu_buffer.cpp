@@ -1,6 +1,7 @@
 #include "frontend/slam/imu_buffer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -44,6 +45,32 @@ bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector
   *accel = a / n;
   *gyro = w / n;
   return true;
+}
+
+bool ImuBuffer::atRest(double t0, double t1, const ImuBias& bias, const PreintegrationParams& noise) const {
+  constexpr int kMinSamples = 20;
+  constexpr double kNoiseFactor = 1.5, kMaxRate = 0.05, kMaxForceOffGravity = 0.1;
+  if (t1 <= t0 || !covers(t0, t1)) return false;
+  std::vector<ImuSample> samples = slice(t0, t1);
+  std::erase_if(samples, [&](const ImuSample& s) { return s.t < t0 || s.t > t1; });
+  if (samples.size() < static_cast<std::size_t>(kMinSamples)) return false;
+  const double n = static_cast<double>(samples.size());
+  const double rate = (n - 1.0) / (samples.back().t - samples.front().t);
+  Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero(), accel_mean = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : samples) {
+    gyro_mean += s.gyro / n;
+    accel_mean += s.accel / n;
+  }
+  Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero(), accel_var = Eigen::Vector3d::Zero();
+  for (const ImuSample& s : samples) {
+    gyro_var += (s.gyro - gyro_mean).cwiseAbs2() / n;
+    accel_var += (s.accel - accel_mean).cwiseAbs2() / n;
+  }
+  const double gyro_sigma = noise.gyro_noise_density * std::sqrt(rate), accel_sigma = noise.accel_noise_density * std::sqrt(rate);
+  return gyro_var.cwiseSqrt().maxCoeff() <= kNoiseFactor * gyro_sigma &&
+         accel_var.cwiseSqrt().maxCoeff() <= kNoiseFactor * accel_sigma &&
+         (gyro_mean - bias.gyro).norm() <= kMaxRate &&
+         std::abs((accel_mean - bias.accel).norm() - noise.gravity.norm()) <= kMaxForceOffGravity;
 }
 
 std::optional<NavState> ImuBuffer::propagate(const NavState& from, const ImuBias& bias, double t,

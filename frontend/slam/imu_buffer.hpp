@@ -24,6 +24,11 @@ class ImuBuffer {
                                                  const PreintegrationParams& params) const;
   // Mean specific force and angular rate over [t0, t1] (a level and bias guess at rest).
   bool mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector3d* gyro) const;
+  // Whether the IMU stood still over [t0, t1]: every axis of gyro and accelerometer varies no more than
+  // 1.5x its white noise at the sample rate (the noise densities of `noise`), the mean rate is within
+  // 0.05 rad/s of the gyro bias and the mean specific force within 0.1 m/s^2 of gravity. A handheld
+  // device's tremor makes it say no, which only costs the caller its zero-velocity bound.
+  bool atRest(double t0, double t1, const ImuBias& bias, const PreintegrationParams& noise) const;
   // `from` carried to time t (earlier or later) by strapdown integration; nullopt when the buffer does
   // not cover the interval.
   std::optional<NavState> propagate(const NavState& from, const ImuBias& bias, double t,

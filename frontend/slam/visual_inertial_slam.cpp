@@ -16,6 +16,7 @@
 #include "frontend/matching/projection_matcher.hpp"
 #include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/plan_correction.hpp"
+#include "frontend/slam/rest_bounded_dead_reckoning.hpp"
 
 namespace mvp {
 namespace {
@@ -237,6 +238,7 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame, const 
     if (result.success) map.keyFrame(result.second).preintegration = imu_.preintegrate(a.t, frame.t, no_bias, preintegration_);
   }
   if (!result.success) {
+    spdlog::trace("no map at t={:.2f} s against {:.2f} s: {}", frame.t, a.t, result.failure);
     keep(std::move(frame), index);
     return;
   }
@@ -301,31 +303,89 @@ void VisualInertialSlam::startMapAt(std::size_t first_index, double first_t, Key
 }
 
 // Frames seen before the map existed (standing still, or too little parallax) are tracked against it
-// now; those that cannot be keep the first keyframe's position with the gyro's rotation.
+// now, outward in time from the first keyframe: each is predicted from the nearest frame tracked before
+// it on its side, turned by the gyro and moved on at that frame's velocity. So a walk before the map is
+// followed back to where it started; predicted at the first keyframe's place, as before, its frames were
+// lost, and one of them could hold the init_pose anchor. A frame that cannot be tracked keeps the nearest
+// tracked frame's position with the gyro's rotation.
 void VisualInertialSlam::trackPremapFrames(Map& map) {
   const KeyFrameId first_id = map.keyFrames().begin()->first;
   const KeyFrame& first = map.keyFrame(first_id);
   std::vector<MapPointId> points;
   for (const auto& [id, point] : map.mapPoints()) points.push_back(id);
   const ImuBias no_bias;
-  for (const PendingFrame& pending : premap_) {
-    const double t0 = std::min(pending.frame.t, first.t), t1 = std::max(pending.frame.t, first.t);
-    Eigen::Matrix3d dR = Eigen::Matrix3d::Identity();  // first -> frame
-    if (t1 > t0 && imu_.covers(t0, t1)) {
-      const Eigen::Matrix3d d = imu_.preintegrate(t0, t1, no_bias, preintegration_)->result().dR;
-      dR = pending.frame.t > first.t ? d : Eigen::Matrix3d(d.transpose());
+  const auto gyroRotation = [&](double from_t, double to_t) -> Eigen::Matrix3d {  // body at from_t -> at to_t
+    const double t0 = std::min(from_t, to_t), t1 = std::max(from_t, to_t);
+    if (t1 <= t0 || !imu_.covers(t0, t1)) return Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d d = imu_.preintegrate(t0, t1, no_bias, preintegration_)->result().dR;
+    return to_t > from_t ? d : Eigen::Matrix3d(d.transpose());
+  };
+  std::vector<const PendingFrame*> before, after;
+  for (const PendingFrame& pending : premap_) (pending.frame.t < first.t ? before : after).push_back(&pending);
+  std::sort(before.begin(), before.end(), [](const PendingFrame* a, const PendingFrame* b) { return a->frame.t > b->frame.t; });
+  std::sort(after.begin(), after.end(), [](const PendingFrame* a, const PendingFrame* b) { return a->frame.t < b->frame.t; });
+  std::vector<PendingFrame> untracked;
+  for (const std::vector<const PendingFrame*>* side : {&before, &after}) {
+    std::vector<std::pair<double, SE3>> tracked_chain = {{first.t, first.T_world_imu}};
+    for (const PendingFrame* pending : *side) {
+      const double t = pending->frame.t;
+      const auto& [t_a, T_a] = tracked_chain.back();
+      const SE3 turned = T_a * SE3(gyroRotation(t_a, t), Eigen::Vector3d::Zero());
+      SE3 predicted = turned;
+      if (tracked_chain.size() > 1) {
+        const auto& [t_b, T_b] = tracked_chain[tracked_chain.size() - 2];
+        const Eigen::Vector3d velocity = (T_a.translation() - T_b.translation()) / (t_a - t_b);
+        predicted = SE3(turned.rotation(), T_a.translation() + velocity * (t - t_a));
+      }
+      LocalMapTrackingResult tracked;
+      {
+        const std::shared_lock lock(map.mutex());
+        tracked = trackLocalMap(map, points, pending->frame.cameras, rig_, predicted, params_.tracking);
+      }
+      const SE3 pose = tracked.tracked ? tracked.T_world_imu : turned;
+      if (tracked.tracked) {
+        tracked_chain.emplace_back(t, pose);
+        ++counters_.premap_tracked;
+      }
+      setFrame(pending->index, {t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked});
+      if (!tracked.tracked) untracked.push_back(*pending);
     }
-    const SE3 predicted = first.T_world_imu * SE3(dR, Eigen::Vector3d::Zero());
-    LocalMapTrackingResult tracked;
-    {
-      const std::shared_lock lock(map.mutex());
-      tracked = trackLocalMap(map, points, pending.frame.cameras, rig_, predicted, params_.tracking);
-    }
-    const SE3 pose = tracked.tracked ? tracked.T_world_imu : predicted;
-    setFrame(pending.index, {pending.frame.t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked});
-    if (tracked.tracked) ++counters_.premap_tracked;
   }
   premap_.clear();
+  const std::lock_guard lock(premap_mutex_);
+  untracked_premap_ = std::move(untracked);
+}
+
+// The frames before the map that could not be tracked held the nearest tracked frame's position: the
+// map's scale and velocity were unknown. With the IMU initialized (under the map's lock) each is
+// dead-reckoned from the first keyframe's state, bounded by the rest the walk began from, and tracked
+// against the whole map from there. A map built late in a walk (a short baseline, few points) sees
+// little of where the walk began, so most keep the dead-reckoned pose. (Predicting from the last frame
+// tracked, by the dead reckoning's motion since, re-tracked no more and placed worse: tour_floor_EG
+// seed 2, APE 2D 0.21 against 0.10 m.)
+void VisualInertialSlam::relocatePremapFrames(Map& map) {
+  std::vector<PendingFrame> frames;
+  {
+    const std::lock_guard lock(premap_mutex_);
+    frames = std::exchange(untracked_premap_, {});
+  }
+  if (frames.empty()) return;
+  const KeyFrame& first = map.keyFrames().begin()->second;
+  double earliest_t = first.t;
+  for (const PendingFrame& pending : frames) earliest_t = std::min(earliest_t, pending.frame.t);
+  const RestBoundedDeadReckoning dead_reckoning(imu_, navState(first), first.bias, preintegration_, earliest_t);
+  if (dead_reckoning.restEnd()) spdlog::debug("the walk before the map began from rest at t={:.2f} s", *dead_reckoning.restEnd());
+  std::vector<MapPointId> points;
+  for (const auto& [id, point] : map.mapPoints()) points.push_back(id);
+  for (const PendingFrame& pending : frames) {
+    const std::optional<SE3> predicted = dead_reckoning.poseAt(pending.frame.t);
+    if (!predicted) continue;
+    const LocalMapTrackingResult tracked = trackLocalMap(map, points, pending.frame.cameras, rig_, *predicted, params_.tracking);
+    const SE3 pose = tracked.tracked ? tracked.T_world_imu : *predicted;
+    setFrame(pending.index, {pending.frame.t, first.id, first.T_world_imu.inverse() * pose, tracked.tracked});
+    ++counters_.premap_relocated;
+    if (tracked.tracked) ++counters_.premap_retracked;
+  }
 }
 
 VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
@@ -752,6 +812,7 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   spdlog::debug("IMU initialized at t={:.2f} s: scale {:.3f} (IMU sigma(log s) {:.3f}), |gyro bias| {:.4f} rad/s, |accel bias| {:.3f} m/s^2",
                 inertial_init_time_, result.scale, result.imu_log_scale_sigma, result.bias.gyro.norm(), result.bias.accel.norm());
   fullInertialBundleAdjustment(map, *last_keyframe_);
+  relocatePremapFrames(map);
   // A seeded map is merged once its scale is the IMU's: the merged map is no longer rescaled.
   if (lost_map_ && !scale_from_seed_) merge_pending_ = true;
 }
@@ -906,6 +967,10 @@ void VisualInertialSlam::resetMap() {
   before_last_tracked_.reset();
   init_reference_.reset();
   premap_.clear();
+  {
+    const std::lock_guard lock(premap_mutex_);
+    untracked_premap_.clear();
+  }
   recent_points_.clear();
   unpublished_merges_.clear();
   inertial_initialized_ = false;
@@ -1018,6 +1083,8 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"relocalization_attempts", counters_.relocalization_attempts},
           {"relocalized", counters_.relocalized},
           {"frames_tracked_before_the_map", counters_.premap_tracked},
+          {"frames_before_the_map_dead_reckoned_at_imu_init", counters_.premap_relocated},
+          {"frames_before_the_map_tracked_at_imu_init", counters_.premap_retracked},
           {"map_resets", counters_.map_resets},
           {"maps_merged", counters_.maps_merged},
           {"merges_refused", counters_.merges_refused},

@@ -219,6 +219,7 @@ class VisualInertialSlam {
   RigFrame extract(double t, const std::vector<cv::Mat>& images) const;
   void initializeMap(std::size_t index, RigFrame frame, const std::vector<cv::Mat>& images);
   void trackPremapFrames(Map& map);
+  void relocatePremapFrames(Map& map);
   struct Prediction {
     SE3 pose;
     std::optional<PosePrior> prior;  // once the IMU is initialized
@@ -300,6 +301,9 @@ class VisualInertialSlam {
   mutable std::mutex frames_mutex_;
   std::optional<PendingFrame> init_reference_;
   std::vector<PendingFrame> premap_;
+  // The frames before the map it could not track, re-placed once the IMU is initialized.
+  std::vector<PendingFrame> untracked_premap_;  // guarded by premap_mutex_
+  mutable std::mutex premap_mutex_;
   bool map_ready_ = false;
   std::optional<KeyFrameId> last_keyframe_;
   std::vector<MapPointId> recent_points_;  // created in the last keyframes, on trial (culling)
@@ -360,7 +364,7 @@ class VisualInertialSlam {
   std::exception_ptr mapping_failure_;
 
   struct Counters {
-    std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, map_resets = 0;
+    std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, premap_relocated = 0, premap_retracked = 0, map_resets = 0;
     std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;

@@ -2,17 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "core/error.hpp"
 
 namespace mvp {
 
+ImuBuffer::ImuBuffer(const ImuBuffer& other) {
+  const std::shared_lock lock(other.mutex_);
+  samples_ = other.samples_;
+}
+
+ImuBuffer& ImuBuffer::operator=(const ImuBuffer& other) {
+  if (this == &other) return *this;
+  std::deque<ImuSample> samples;
+  {
+    const std::shared_lock lock(other.mutex_);
+    samples = other.samples_;
+  }
+  const std::unique_lock lock(mutex_);
+  samples_ = std::move(samples);
+  return *this;
+}
+
 void ImuBuffer::push(const ImuSample& sample) {
+  const std::unique_lock lock(mutex_);
   if (!samples_.empty() && !(sample.t > samples_.back().t)) return;
   samples_.push_back(sample);
 }
 
 bool ImuBuffer::covers(double t0, double t1) const {
+  const std::shared_lock lock(mutex_);
+  return coversUnlocked(t0, t1);
+}
+
+double ImuBuffer::latest() const {
+  const std::shared_lock lock(mutex_);
+  return samples_.empty() ? -1e300 : samples_.back().t;
+}
+
+bool ImuBuffer::coversUnlocked(double t0, double t1) const {
   return !samples_.empty() && samples_.front().t <= t0 && samples_.back().t >= t1;
 }
 
@@ -27,12 +56,14 @@ std::vector<ImuSample> ImuBuffer::slice(double t0, double t1) const {
 
 std::shared_ptr<ImuPreintegrator> ImuBuffer::preintegrate(double t0, double t1, const ImuBias& bias,
                                                           const PreintegrationParams& params) const {
+  const std::shared_lock lock(mutex_);
   auto preintegrator = std::make_shared<ImuPreintegrator>(params, bias);
   preintegrator->integrateSamples(slice(t0, t1), t0, t1);
   return preintegrator;
 }
 
 bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector3d* gyro) const {
+  const std::shared_lock lock(mutex_);
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
   int n = 0;
   for (const ImuSample& s : samples_) {
@@ -50,7 +81,8 @@ bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector
 bool ImuBuffer::atRest(double t0, double t1, const ImuBias& bias, const PreintegrationParams& noise) const {
   constexpr int kMinSamples = 20;
   constexpr double kNoiseFactor = 1.5, kMaxRate = 0.05, kMaxForceOffGravity = 0.1;
-  if (t1 <= t0 || !covers(t0, t1)) return false;
+  const std::shared_lock lock(mutex_);
+  if (t1 <= t0 || !coversUnlocked(t0, t1)) return false;
   std::vector<ImuSample> samples = slice(t0, t1);
   std::erase_if(samples, [&](const ImuSample& s) { return s.t < t0 || s.t > t1; });
   if (samples.size() < static_cast<std::size_t>(kMinSamples)) return false;
@@ -75,8 +107,9 @@ bool ImuBuffer::atRest(double t0, double t1, const ImuBias& bias, const Preinteg
 
 std::optional<NavState> ImuBuffer::propagate(const NavState& from, const ImuBias& bias, double t,
                                              const Eigen::Vector3d& gravity_world) const {
+  const std::shared_lock lock(mutex_);
   const double t0 = std::min(from.t, t), t1 = std::max(from.t, t);
-  if (!covers(t0, t1)) return std::nullopt;
+  if (!coversUnlocked(t0, t1)) return std::nullopt;
   std::vector<ImuSample> samples = slice(t0, t1);
   // Clip to [t0, t1] with interpolated end samples, then walk from `from` towards t.
   const ImuSample first = interpolateImu(samples[0], samples[1], t0);

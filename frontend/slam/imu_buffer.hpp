@@ -5,6 +5,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <shared_mutex>
 #include <vector>
 
 #include "core/imu.hpp"
@@ -13,12 +14,18 @@
 
 namespace mvp {
 
+// Tracking's thread pushes the samples while local mapping's reads them (the frames it re-places after
+// the IMU initialization): every call takes the buffer's lock.
 class ImuBuffer {
  public:
+  ImuBuffer() = default;
+  ImuBuffer(const ImuBuffer& other);
+  ImuBuffer& operator=(const ImuBuffer& other);
+
   // Samples must come in increasing time; an out-of-order or repeated stamp is ignored.
   void push(const ImuSample& sample);
   bool covers(double t0, double t1) const;
-  double latest() const { return samples_.empty() ? -1e300 : samples_.back().t; }
+  double latest() const;
   // The IMU over [t0, t1] about `bias`; throws mvp::Error when the buffer does not cover it.
   std::shared_ptr<ImuPreintegrator> preintegrate(double t0, double t1, const ImuBias& bias,
                                                  const PreintegrationParams& params) const;
@@ -35,9 +42,11 @@ class ImuBuffer {
                                     const Eigen::Vector3d& gravity_world) const;
 
  private:
+  bool coversUnlocked(double t0, double t1) const;
   std::vector<ImuSample> slice(double t0, double t1) const;
 
   std::deque<ImuSample> samples_;
+  mutable std::shared_mutex mutex_;
 };
 
 }  // namespace mvp

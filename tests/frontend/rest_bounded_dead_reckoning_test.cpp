@@ -40,7 +40,9 @@ TEST(RestBoundedDeadReckoning, TakesTheVelocityErrorOutDownToTheRestAndHoldsTheR
     const Eigen::Vector3d truth = walk.stateAt(t).p_world;
     EXPECT_LT((pose->translation() - truth).norm(), 0.03) << "t = " << t;
     const std::optional<NavState> plain = imu.propagate(from, ImuBias(), t, noise.gravity);
-    if (t < 4.0) EXPECT_GT((plain->p_world - truth).norm(), 0.1) << "t = " << t;  // what the bound removes
+    if (t < 4.0) {
+      EXPECT_GT((plain->p_world - truth).norm(), 0.1) << "t = " << t;  // what the bound removes
+    }
   }
   EXPECT_FALSE(bounded.poseAt(5.5));
 }

@@ -9,7 +9,7 @@ namespace {
 
 TEST(ImuBuffer, TellsRestFromAWalkAndFromATurnOnTheSpot) {
   const PreintegrationParams noise = test::hiltiImuNoise();
-  const test::RestThenWalk walk;
+  const test::WalkWithRests walk;
   const ImuBuffer imu = walk.buffer(5.0, noise);
   EXPECT_TRUE(imu.atRest(0.5, 0.75, ImuBias(), noise));
   EXPECT_TRUE(imu.atRest(1.7, 1.95, ImuBias(), noise));
@@ -27,7 +27,7 @@ TEST(ImuBuffer, TellsRestFromAWalkAndFromATurnOnTheSpot) {
 
 TEST(RestBoundedDeadReckoning, TakesTheVelocityErrorOutDownToTheRestAndHoldsTheRest) {
   const PreintegrationParams noise = test::hiltiImuNoise();
-  const test::RestThenWalk walk;
+  const test::WalkWithRests walk;
   const ImuBuffer imu = walk.buffer(5.0, noise);
   NavState from = walk.stateAt(5.0);
   from.v_world += Eigen::Vector3d(0.1, -0.05, 0.0);  // the keyframe's velocity error
@@ -49,8 +49,8 @@ TEST(RestBoundedDeadReckoning, TakesTheVelocityErrorOutDownToTheRestAndHoldsTheR
 
 TEST(RestBoundedDeadReckoning, WithoutARestItIsThePlainDeadReckoning) {
   const PreintegrationParams noise = test::hiltiImuNoise();
-  test::RestThenWalk walk;
-  walk.rest_s = -1.0;  // walking from the first sample
+  test::WalkWithRests walk;
+  walk.first_rest_end = -1.0;  // walking from the first sample
   const ImuBuffer imu = walk.buffer(5.0, noise);
   NavState from = walk.stateAt(5.0);
   from.v_world.x() += 0.1;
@@ -60,6 +60,26 @@ TEST(RestBoundedDeadReckoning, WithoutARestItIsThePlainDeadReckoning) {
   const std::optional<NavState> plain = imu.propagate(from, ImuBias(), 1.0, noise.gravity);
   ASSERT_TRUE(pose && plain);
   EXPECT_EQ(pose->translation(), plain->p_world);
+}
+
+// A pause in the walk before the map: the frames before it are dead-reckoned again from the pause at
+// zero velocity, bounded by the rest the walk began from, not held at the pause.
+TEST(RestBoundedDeadReckoning, GoesBackThroughAPauseToTheRestTheWalkBeganFrom) {
+  const PreintegrationParams noise = test::hiltiImuNoise();
+  test::WalkWithRests walk;
+  walk.pauses = {{5.0, 6.0}};  // rest until 2 s, walk, stop at 5 s for a second, walk on
+  const ImuBuffer imu = walk.buffer(9.0, noise);
+  NavState from = walk.stateAt(8.5);
+  from.v_world += Eigen::Vector3d(0.1, -0.05, 0.0);
+  const RestBoundedDeadReckoning bounded(imu, from, ImuBias(), noise, 0.0);
+  ASSERT_TRUE(bounded.restEnd() && bounded.restStart());
+  EXPECT_NEAR(*bounded.restEnd(), 6.0, 0.1);
+  EXPECT_NEAR(*bounded.restStart(), 5.0, 0.1);
+  for (const double t : {0.5, 1.5, 3.0, 4.5, 5.5, 7.0, 8.0}) {
+    const std::optional<SE3> pose = bounded.poseAt(t);
+    ASSERT_TRUE(pose);
+    EXPECT_LT((pose->translation() - walk.stateAt(t).p_world).norm(), 0.05) << "t = " << t;
+  }
 }
 
 }  // namespace

@@ -320,14 +320,14 @@ void VisualInertialSlam::trackPremapFrames(Map& map) {
     const Eigen::Matrix3d d = imu_.preintegrate(t0, t1, no_bias, preintegration_)->result().dR;
     return to_t > from_t ? d : Eigen::Matrix3d(d.transpose());
   };
-  std::vector<const PendingFrame*> before, after;
-  for (const PendingFrame& pending : premap_) (pending.frame.t < first.t ? before : after).push_back(&pending);
+  std::vector<PendingFrame*> before, after;
+  for (PendingFrame& pending : premap_) (pending.frame.t < first.t ? before : after).push_back(&pending);
   std::sort(before.begin(), before.end(), [](const PendingFrame* a, const PendingFrame* b) { return a->frame.t > b->frame.t; });
   std::sort(after.begin(), after.end(), [](const PendingFrame* a, const PendingFrame* b) { return a->frame.t < b->frame.t; });
   std::vector<PendingFrame> untracked;
-  for (const std::vector<const PendingFrame*>* side : {&before, &after}) {
+  for (const std::vector<PendingFrame*>* side : {&before, &after}) {
     std::vector<std::pair<double, SE3>> tracked_chain = {{first.t, first.T_world_imu}};
-    for (const PendingFrame* pending : *side) {
+    for (PendingFrame* pending : *side) {
       const double t = pending->frame.t;
       const auto& [t_a, T_a] = tracked_chain.back();
       const SE3 turned = T_a * SE3(gyroRotation(t_a, t), Eigen::Vector3d::Zero());
@@ -348,7 +348,7 @@ void VisualInertialSlam::trackPremapFrames(Map& map) {
         ++counters_.premap_tracked;
       }
       setFrame(pending->index, {t, first_id, first.T_world_imu.inverse() * pose, tracked.tracked});
-      if (!tracked.tracked) untracked.push_back(*pending);
+      if (!tracked.tracked) untracked.push_back(std::move(*pending));  // premap_ is cleared below
     }
   }
   premap_.clear();

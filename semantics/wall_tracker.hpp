@@ -22,7 +22,10 @@ namespace mvp {
 struct WallTrackParams {
   double angle_tolerance_deg = 5.0;
   double distance_tolerance_m = 0.15;  // between the planes, at the new fit's midpoint
-  double extent_gap_m = 1.0;           // largest gap along the wall between the extents of one wall
+  // Largest gap along the wall between the extents of one wall: the fitter's segment gap, so the tracker
+  // does not join what the fitter split (two pieces of a wall either side of a door, whose lintel keeps
+  // each fit's points on one plane).
+  double extent_gap_m = 0.6;
   int confirm_fits = 3;                // keyframes that re-fit a wall before it is confirmed
   int drop_after_keyframes = 10;       // a tentative wall not re-fitted for this many keyframes is dropped
 

@@ -95,6 +95,20 @@ TEST(WallTracker, MergesWallsThatGrowIntoEachOther) {
   EXPECT_EQ(wall.measurements.size(), 2u);  // keyframes 1 and 2, each once
 }
 
+TEST(WallTracker, KeepsThePiecesOfAWallEitherSideOfADoorApart) {
+  // The fitter splits a wall at gaps over 0.6 m; fits whose ends reach 0.9 m apart across a 1 m door (a
+  // point on each jamb) are two walls, not one bridging the door, however often they are re-fitted.
+  WallTracker tracker{WallTrackParams{}};
+  for (std::uint64_t kf = 1; kf <= 3; ++kf) {
+    tracker.update(kf, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0}, {2, 1.05}, 30), fit(0.0, 2.0, {2, 1.95}, {2, 3}, 30)});
+  }
+  EXPECT_EQ(tracker.confirmed().size(), 2u);
+  // Pieces that leave less than the fitter's gap are one wall.
+  WallTracker close{WallTrackParams{}};
+  close.update(1, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0}, {2, 1.05}, 30), fit(0.0, 2.0, {2, 1.55}, {2, 3}, 30)});
+  EXPECT_EQ(close.walls().size(), 1u);
+}
+
 TEST(WallTracker, AWallMovesRigidlyAndStaysVertical) {
   TrackedWall wall;
   wall.plane = {M_PI / 2, 0.0};  // y = 0, facing +y

@@ -6,6 +6,10 @@ markdown table; finished runs are kept, so an interrupted benchmark resumes.
 
   python3 scripts/plan_benchmark.py [--suite benchmarks/suites/plan_replays.yaml] [--configs full,no_plan]
       [--scenarios a,b] [--build build] [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/plan_replays]
+      [--deterministic]
+
+--deterministic runs single-threaded (pipeline.threads 0): repeatable, and independent of what else the
+machine runs (threaded runs on a loaded machine map less); run folders get a __deterministic suffix.
 """
 import argparse
 import json
@@ -15,10 +19,10 @@ import sys
 from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
 
 
-def run_and_score(binary, config, data, run_dir, clip_s):
+def run_and_score(binary, config, data, run_dir, clip_s, mode):
     if not (run_dir / "report.json").exists():
         run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress",
-             "--set", f"modules.source.params.duration_s={clip_s}"])
+             "--set", f"modules.source.params.duration_s={clip_s}", *mode])
         run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])
     report = json.loads((run_dir / "report.json").read_text())
     run_json = json.loads((run_dir / "run.json").read_text())
@@ -45,6 +49,7 @@ def main():
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--cache", default=DEFAULT_CACHE)
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/plan_replays"))
+    parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -53,18 +58,21 @@ def main():
                if not args.configs or name in args.configs.split(",")}
     binary = pathlib.Path(args.build) / "bin" / "mvp_slam"
     cache = pathlib.Path(args.cache)
+    mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
+    suffix = "__deterministic" if args.deterministic else ""
 
     rows = []
     for scenario in scenarios:
         data = dataset(binary, cache, scenario)
         for name, config in configs.items():
-            run_dir = cache / "runs" / f"{scenario}__plan_{name}_{suite['clip_s']}s"
-            rows.append({"scenario": scenario, "config": name, **run_and_score(binary, config, data, run_dir, suite["clip_s"])})
+            run_dir = cache / "runs" / f"{scenario}__plan_{name}_{suite['clip_s']}s{suffix}"
+            rows.append({"scenario": scenario, "config": name, **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
 
     summary = {name: {key: mean([r[key] for r in rows if r["config"] == name])
                       for key in ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")}
                for name in configs}
-    result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "runs": rows, "mean": summary}
+    result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
+              "runs": rows, "mean": summary}
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
@@ -72,7 +80,8 @@ def main():
     def fmt(value, digits=3):
         return "-" if value is None else f"{value:.{digits}f}"
 
-    lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, threaded (as shipped), one run each:", "",
+    lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "
+             f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, one run each:", "",
              "| scenario | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:

@@ -41,7 +41,7 @@ class PointLabeler {
   explicit PointLabeler(const PointLabelerParams& params) : params_(params) {}
 
   // One labelled observation of a point at `point_w` from a camera at `camera_w` (world, z up);
-  // `viewing_normal_w` is the point's mean viewing direction (unit, point to cameras). Returns whether the
+  // `viewing_normal_w` is the point's mean viewing direction (unit, from the cameras to the point). Returns whether the
   // observation was used.
   bool observe(SemanticClass label, const Eigen::Vector3d& point_w, const Eigen::Vector3d& camera_w,
                const Eigen::Vector3d& viewing_normal_w, PointLabelState* state) const;

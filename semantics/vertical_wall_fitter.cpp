@@ -80,10 +80,25 @@ double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>&
   return upperMedian(std::move(angles));
 }
 
+// +1 when most of the run's points were seen from the side `line.normal` points to, -1 when most were
+// seen from the other side, 0 without viewing directions (or a tie). A direction runs from the cameras
+// to the point, so a point seen from the normal's side has one against the normal.
+int seenFromSide(const Line2& line, const std::vector<Eigen::Vector3d>& directions, const std::vector<std::size_t>& run) {
+  if (directions.empty()) return 0;
+  int votes = 0;
+  for (std::size_t i : run) {
+    const double along_normal = line.normal.dot(directions[i].head<2>());
+    if (along_normal != 0.0) votes += along_normal < 0.0 ? 1 : -1;
+  }
+  return (votes > 0) - (votes < 0);
+}
+
 FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& points, std::vector<std::size_t> run,
                     const Eigen::Vector3d& viewpoint, const std::vector<Eigen::Vector3d>& viewing_directions) {
   Line2 line = fitted;
-  if (line.residual(viewpoint) < 0) line = {-line.normal, -line.distance};  // normal towards the free side
+  // The normal points to the free side: the side the points were seen from, else the viewpoint's.
+  const int seen_side = seenFromSide(line, viewing_directions, run);
+  if (seen_side < 0 || (seen_side == 0 && line.residual(viewpoint) < 0)) line = {-line.normal, -line.distance};
   const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
   double s_min = std::numeric_limits<double>::infinity(), s_max = -s_min, squares = 0.0;
   FittedWall wall;
@@ -174,8 +189,10 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
     }
     FittedWall wall = describe(fitLine(points, run), points, run, viewpoint, viewing_directions);
     setAside(wall.inliers);
+    const bool faces_away = wall.plane.signedDistance(viewpoint) < 0.0;
     if (run.size() < static_cast<std::size_t>(params.min_inliers) || (wall.p1 - wall.p0).norm() < params.min_length_m ||
-        wall.view_angle_deg > params.max_view_angle_deg || wall.incidence_deg > params.max_incidence_deg) {
+        wall.view_angle_deg > params.max_view_angle_deg || wall.incidence_deg > params.max_incidence_deg ||
+        faces_away) {
       ++rejections;
       continue;
     }

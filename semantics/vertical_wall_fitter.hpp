@@ -41,7 +41,7 @@ struct WallFitParams {
 };
 
 struct FittedWall {
-  VerticalPlane plane;            // normal points towards the viewpoint the fit was given
+  VerticalPlane plane;            // normal towards the side its points were seen from (and the viewpoint)
   Eigen::Vector2d p0, p1;         // segment ends in the plane, horizontal coordinates
   double z_min = 0.0, z_max = 0.0;
   std::vector<std::size_t> inliers;  // indices into the fitted points
@@ -50,9 +50,12 @@ struct FittedWall {
   double view_angle_deg = 0.0;  // median angle between the inliers' viewing directions and the normal (0 without them)
 };
 
-// `points`: wall-labelled points, world frame with z up. `viewpoint`: a position on the free side of the
-// walls (the keyframe's camera), used to orient normals. `viewing_directions`: each point's mean viewing
-// direction (point to cameras) for the view-angle test; empty = no test, a zero direction is unknown.
+// `points`: wall-labelled points, world frame with z up. `viewpoint`: the keyframe's camera. A wall faces
+// the side its points were seen from (`viewing_directions`: each point's mean viewing direction, from the
+// cameras to the point; they also drive the view-angle test; empty = the viewpoint's side and no test, a
+// zero direction is unknown). A wall that faces away from the viewpoint is not returned: it is the far face of
+// a partition, still in the local map from the room beyond, which the viewpoint does not see; oriented
+// by the viewpoint it was measured a partition's thickness behind the face the viewpoint does see.
 std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
                                          const WallFitParams& params,
                                          const std::vector<Eigen::Vector3d>& viewing_directions = {});

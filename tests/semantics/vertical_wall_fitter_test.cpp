@@ -85,7 +85,7 @@ TEST(VerticalWallFitter, ALineOfPointsSeenEdgeOnIsNoWall) {
   std::mt19937 rng(9);
   std::vector<Eigen::Vector3d> points, directions;
   addWall({2, 0.5}, {6, 1.5}, 60, 0.01, rng, &points);
-  for (const Eigen::Vector3d& p : points) directions.push_back(-p.normalized());
+  for (const Eigen::Vector3d& p : points) directions.push_back(p.normalized());  // from the camera at the origin
   const Eigen::Vector3d viewpoint(0, -1, 1.3);
   WallFitParams no_test;
   no_test.max_view_angle_deg = 90.0;
@@ -105,12 +105,37 @@ TEST(VerticalWallFitter, ALineOfPointsSeenEdgeOnIsNoWall) {
   std::vector<Eigen::Vector3d> wall, seen;
   addWall({0, 3}, {6, 3}, 60, 0.01, rng, &wall);
   std::uniform_real_distribution<double> angle(-M_PI / 3, M_PI / 3);
-  for (std::size_t i = 0; i < wall.size(); ++i) seen.emplace_back(std::sin(angle(rng)), -std::cos(angle(rng)), 0.1);
+  for (std::size_t i = 0; i < wall.size(); ++i) seen.emplace_back(std::sin(angle(rng)), std::cos(angle(rng)), 0.1);
   const auto walls = fitVerticalWalls(wall, {3, 0, 1.3}, params, seen);
   ASSERT_EQ(walls.size(), 1u);
   EXPECT_LT(walls[0].view_angle_deg, 60.0);
   seen.pop_back();
   EXPECT_THROW(fitVerticalWalls(wall, {3, 0, 1.3}, params, seen), std::invalid_argument);
+}
+
+TEST(VerticalWallFitter, TheFarFaceOfAPartitionIsNoWallOfAKeyframeBehindIt) {
+  // A 0.15 m partition along y = 3: its far face (y = 3.15) was mapped from the room beyond (points seen
+  // from +y) and is still in the local map of a keyframe at y = 0.
+  std::mt19937 rng(12);
+  std::vector<Eigen::Vector3d> far_face, near_face;
+  addWall({0, 3.15}, {6, 3.15}, 60, 0.01, rng, &far_face);
+  addWall({0, 3.0}, {6, 3.0}, 60, 0.01, rng, &near_face);
+  // Viewing directions run from the cameras to the points.
+  const std::vector<Eigen::Vector3d> from_beyond(far_face.size(), Eigen::Vector3d(0, -1, 0));
+  const std::vector<Eigen::Vector3d> from_here(near_face.size(), Eigen::Vector3d(0, 1, 0));
+  const Eigen::Vector3d keyframe(3, 0, 1.3);
+  EXPECT_TRUE(fitVerticalWalls(far_face, keyframe, WallFitParams{}, from_beyond).empty());
+  // Mapped from beyond, the keyframe there fits it facing +y.
+  const auto beyond = fitVerticalWalls(far_face, {3, 5, 1.3}, WallFitParams{}, from_beyond);
+  ASSERT_EQ(beyond.size(), 1u);
+  EXPECT_NE(wallNear(beyond, M_PI / 2, 3.15), nullptr);
+  // With both faces mapped the keyframe fits the one it sees, facing it: y = 3, normal -y (n.p = -3).
+  std::vector<Eigen::Vector3d> both = far_face, directions = from_beyond;
+  both.insert(both.end(), near_face.begin(), near_face.end());
+  directions.insert(directions.end(), from_here.begin(), from_here.end());
+  const auto walls = fitVerticalWalls(both, keyframe, WallFitParams{}, directions);
+  ASSERT_EQ(walls.size(), 1u);
+  EXPECT_NE(wallNear(walls, -M_PI / 2, -3.0), nullptr);
 }
 
 TEST(VerticalWallFitter, AFailedBestPlaneDoesNotEndTheSearch) {

@@ -102,7 +102,7 @@ class WallDetectionModuleTest : public ::testing::Test {
       view->stamps_ns = {stamp};
       for (std::size_t i = 0; i < r.points.size(); ++i) {
         if ((r.points[i] - T_true.translation()).norm() > 7.0) continue;
-        viewing_sum[i] += (T_true.translation() - r.points[i]).normalized();
+        viewing_sum[i] += (r.points[i] - T_true.translation()).normalized();  // from the camera to the point
         view->observations.push_back({i, 0, r.on_wall[i] ? kWallPixel : kFloorPixel, T_drift * r.points[i],
                                       T_drift.rotation() * viewing_sum[i].normalized()});
       }

@@ -65,7 +65,7 @@ std::vector<TrackedWall> runThroughRoom(const WallDetectorParams& params) {
       std::vector<LabelledObservation> seen;
       for (std::size_t i = 0; i < r.points.size(); ++i) {
         if ((r.points[i] - camera).norm() > 7.0) continue;
-        viewing_sum[i] += (camera - r.points[i]).normalized();
+        viewing_sum[i] += (r.points[i] - camera).normalized();  // from the camera to the point
         seen.push_back({i, r.points[i], camera, viewing_sum[i].normalized(), noisyLabel(r, i, rng)});
       }
       detector.observe(seen);
@@ -107,7 +107,7 @@ std::pair<std::size_t, std::size_t> wallsAfterSightLines(int through, int ending
   std::vector<MapPointPosition> row;
   for (int i = 0; i < 60; ++i) {
     const Eigen::Vector3d p(0.05 + 3.9 * i / 59.0, 2.0, 0.5 + 2.0 * ((i * 7) % 60) / 60.0);
-    row.push_back({static_cast<std::uint64_t>(i), p, (camera - p).normalized()});
+    row.push_back({static_cast<std::uint64_t>(i), p, (p - camera).normalized()});
   }
   for (int k = 0; k < 5; ++k) {
     std::vector<LabelledObservation> seen;
@@ -138,7 +138,7 @@ TEST(WallDetector, DropsAWallThatTheSightLinesOfItsKeyframesPassThrough) {
 TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
   WallDetector detector{WallDetectorParams{}};
   const Eigen::Vector3d point(3.0, 0.0, 1.5), camera(0.0, 0.0, 1.3);
-  const Eigen::Vector3d view = (camera - point).normalized();
+  const Eigen::Vector3d view = (point - camera).normalized();
   std::vector<LabelledObservation> seen;
   for (int i = 0; i < 4; ++i) seen.push_back({7, point, camera, view, SemanticClass::Wall});
   seen.push_back({9, point, camera, view, SemanticClass::Wall});

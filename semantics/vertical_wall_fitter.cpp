@@ -83,7 +83,8 @@ double medianViewAngleDeg(const Line2& line, const std::vector<Eigen::Vector3d>&
 // +1 when most of the run's points were seen from the side `line.normal` points to, -1 when most were
 // seen from the other side, 0 without viewing directions (or a tie). A direction runs from the cameras
 // to the point, so a point seen from the normal's side has one against the normal.
-int seenFromSide(const Line2& line, const std::vector<Eigen::Vector3d>& directions, const std::vector<std::size_t>& run) {
+int seenFromSide(const Line2& line, const std::vector<Eigen::Vector3d>& directions,
+                 const std::vector<std::size_t>& run) {
   if (directions.empty()) return 0;
   int votes = 0;
   for (std::size_t i : run) {

@@ -40,13 +40,13 @@ struct MapViewObservation {
   int camera = 0;
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the matched keypoint
   Eigen::Vector3d position_w = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal_w = Eigen::Vector3d::UnitX();  // the point's mean viewing direction (from the cameras to the point)
+  Eigen::Vector3d normal_w = Eigen::Vector3d::UnitX();  // the point's mean viewing direction (cameras to point)
 };
 
 struct MapViewPoint {
   std::uint64_t point = 0;
   Eigen::Vector3d position_w = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal_w = Eigen::Vector3d::Zero();  // the point's mean viewing direction (from the cameras to the point)
+  Eigen::Vector3d normal_w = Eigen::Vector3d::Zero();  // the point's mean viewing direction (cameras to point)
 };
 
 // Topic "map_view": what one tracked frame did to the SLAM's map (t = IMU clock), for modules that follow

@@ -18,7 +18,7 @@ struct MapPoint {
   // The observation that created the point: its camera is the one the point is searched in while it
   // stays in that camera's field of view (Sec. III-B), its level sets the scale range.
   Observation reference;
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();    // mean unit direction from the observing cameras
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();    // mean unit direction from the observing cameras to the point
   double min_distance = 0.0;                           // scale invariance range, metres
   double max_distance = 0.0;
   // Tracking statistics for culling: frames that should have seen it, frames that matched it.

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "core/geometry/pose4dof.hpp"
 
 namespace mvp {
@@ -39,6 +41,13 @@ double shiftAt(const SE3& difference, const Eigen::Vector3d& position) {
   return (difference.rotation() * position + difference.translation() - position).norm();
 }
 
+// "shift 0.42 m, yaw 1.3 deg, tilt 0.2 deg": a verified difference for the trace log.
+std::string describe(const SE3& difference, const Eigen::Vector3d& position) {
+  const YawTilt split = splitYawTilt(difference.rotation());
+  return fmt::format("shift {:.2f} m, yaw {:.2f} deg, tilt {:.2f} deg", shiftAt(difference, position),
+                     degrees(split.yaw), degrees(Eigen::AngleAxisd(split.tilt).angle()));
+}
+
 }  // namespace
 
 std::vector<KeyFrameId> keyFrameRegion(const Map& map, KeyFrameId keyframe, int count) {
@@ -61,6 +70,7 @@ LoopDetectionParams LoopDetectionParams::fromConfig(const ConfigNode& node) {
   p.max_tilt_deg = node.getInRange<double>("max_tilt_deg", p.max_tilt_deg, 0.0, 90.0);
   p.max_shift_m = node.getInRange<double>("max_shift_m", p.max_shift_m, 0.0, 1e4);
   p.max_yaw_deg = node.getInRange<double>("max_yaw_deg", p.max_yaw_deg, 0.0, 180.0);
+  p.search_radius_m = node.getInRange<double>("search_radius_m", p.search_radius_m, 0.0, 1e6);
   p.consistency_m = node.getInRange<double>("consistency_m", p.consistency_m, 0.0, 100.0);
   p.consistency_deg = node.getInRange<double>("consistency_deg", p.consistency_deg, 0.0, 180.0);
   p.verification = RelocalizationParams::fromConfig(node.child("verification", true));
@@ -101,14 +111,20 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   const auto accept = [&](KeyFrameId id) {
     const Map* in = home(id);
     if (in != &map) return in != nullptr;  // another map: any of its places may be revisited
-    return !neighbourhood.contains(id) && map.keyFrame(id).t <= query.t - params_.min_age_s;
+    const KeyFrame& candidate = map.keyFrame(id);
+    const bool near = params_.search_radius_m <= 0.0 ||
+                      (candidate.T_world_imu.translation() - query.T_world_imu.translation()).norm() <= params_.search_radius_m;
+    return near && !neighbourhood.contains(id) && candidate.t <= query.t - params_.min_age_s;
   };
   // ORB-SLAM2's temporal consistency: a candidate is verified once its region was a candidate's region
   // (shared a keyframe with one) in the queries before, consistent_queries in a row.
   std::vector<ConsistentGroup> groups;
   std::vector<std::pair<PlaceCandidate, std::set<KeyFrameId>>> consistent;
-  for (const PlaceCandidate& candidate :
-       database_.query(words, bar, static_cast<std::size_t>(params_.max_candidates), accept)) {
+  const std::vector<PlaceCandidate> candidates =
+      database_.query(words, bar, static_cast<std::size_t>(params_.max_candidates), accept);
+  spdlog::trace("loop: keyframe {} (t={:.2f}): {} candidates above {:.3f}, {} covisible keyframes (oldest {})", keyframe,
+                query.t, candidates.size(), bar, neighbourhood.size() - 1, *neighbourhood.begin());
+  for (const PlaceCandidate& candidate : candidates) {
     ++counts_.candidates;
     const std::vector<KeyFrameId> members = keyFrameRegion(*home(candidate.keyframe), candidate.keyframe,
                                                            params_.region_keyframes);
@@ -118,6 +134,8 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
       const bool shared = std::any_of(region.begin(), region.end(), [&](KeyFrameId id) { return earlier.keyframes.contains(id); });
       if (shared) count = std::max(count, earlier.count + 1);
     }
+    spdlog::trace("loop:   candidate keyframe {} (score {:.3f}), {} queries in a row", candidate.keyframe,
+                  candidate.score, count);
     groups.push_back({region, count});
     if (count >= params_.consistent_queries) consistent.emplace_back(candidate, std::move(region));
   }
@@ -130,6 +148,8 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     const std::optional<SE3> by_loop = verify(loop_map, query, region, rig, tracking, &inliers);
     const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
     if (!by_loop || !plausible(difference, query.T_world_imu.translation(), &loop_map == &map)) {
+      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}", keyframe, query.t,
+                    candidate.keyframe, inliers, by_loop ? describe(difference, query.T_world_imu.translation()) : "no pose");
       ++counts_.refused_geometry;
       continue;
     }
@@ -139,6 +159,9 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
             ? verify(loop_map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
             : std::nullopt;
     if (!earlier_by_loop) {
+      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}; the keyframe before: {} inliers, no pose",
+                    keyframe, query.t, candidate.keyframe, inliers, describe(difference, query.T_world_imu.translation()),
+                    earlier_inliers);
       ++counts_.refused_consistency;
       continue;
     }
@@ -146,6 +169,9 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     const SE3 between = earlier_difference * difference.inverse();
     const double yaw_apart = degrees(std::abs(Pose4Dof::fromSE3(between).yaw));
     if (yaw_apart > params_.consistency_deg || shiftAt(between, by_loop->translation()) > params_.consistency_m) {
+      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}; the keyframe before disagrees "
+                    "by {:.2f} m and {:.2f} deg", keyframe, query.t, candidate.keyframe, inliers,
+                    describe(difference, query.T_world_imu.translation()), shiftAt(between, by_loop->translation()), yaw_apart);
       ++counts_.refused_consistency;
       continue;
     }
@@ -160,7 +186,12 @@ std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, c
                                         std::size_t* inliers) const {
   const RelocalizationResult result = relocalize(map, region, query.cameras, rig, params_.verification, tracking);
   *inliers = result.tracked.inliers;
-  if (!result.success || result.tracked.inliers < static_cast<std::size_t>(params_.min_inliers)) return std::nullopt;
+  if (!result.success || result.tracked.inliers < static_cast<std::size_t>(params_.min_inliers)) {
+    spdlog::trace("loop: keyframe {} against {} points: {} ({} matches, {} RANSAC inliers, {} tracked)", query.id,
+                  region.size(), result.success ? "too few tracked" : result.failure, result.matches,
+                  result.ransac_inliers, result.tracked.inliers);
+    return std::nullopt;
+  }
   return result.tracked.T_world_imu;
 }
 

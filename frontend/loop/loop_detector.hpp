@@ -9,7 +9,9 @@
 // the candidate region says where the keyframe is by the old map; the difference to where it is now is
 // the drift the loop corrects. A second, earlier keyframe must see the same difference (consistency,
 // which ORB-SLAM3 checks on covisible keyframes), and, the map being gravity-aligned, the difference must
-// be a yaw and a shift with nearly no roll or pitch.
+// be a yaw and a shift with nearly no roll or pitch. Within one map a candidate must also lie near where the
+// map puts the keyframe (`search_radius_m`): the word scores alone barely tell places apart on a site whose
+// rooms look alike, and a place farther than the drift bound could not be a loop anyway.
 //
 // The same query finds the places of earlier maps (map merging through place recognition): a keyframe of
 // a map started after a tracking loss that verifies against an earlier map's points says where the new
@@ -43,13 +45,18 @@ struct LoopDetectionParams {
   double max_tilt_deg = 2.0;       // roll/pitch of the difference: gravity-aligned maps differ in yaw only
   double max_shift_m = 5.0;        // ours: more drift than this after one revisit means a wrong place
   double max_yaw_deg = 20.0;
+  // Ours: a same-map candidate keyframe within this of the query keyframe (0: anywhere). The drift bound
+  // (max_shift_m) plus how far apart two keyframes seeing one place stand (a few metres). On floor_1 the
+  // scores of right and wrong places were all 0.21-0.23, so the three best were chance picks from the
+  // whole map and the one true loop was found by luck in one run of two.
+  double search_radius_m = 8.0;
   // The earlier keyframe's difference within this of the first's.
   double consistency_m = 0.15;
   double consistency_deg = 1.0;
   RelocalizationParams verification;
 
   // Keys: min_age_s, max_candidates, consistent_queries, score_neighbours, region_keyframes, min_inliers, max_tilt_deg,
-  // max_shift_m, max_yaw_deg, consistent_queries, consistency_m, consistency_deg, verification {relocalization keys}.
+  // max_shift_m, max_yaw_deg, search_radius_m, consistent_queries, consistency_m, consistency_deg, verification {relocalization keys}.
   static LoopDetectionParams fromConfig(const ConfigNode& node);
 };
 

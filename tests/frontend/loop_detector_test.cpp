@@ -141,6 +141,32 @@ TEST(LoopDetector, LeavesRecentKeyFramesAndImplausibleDifferencesAlone) {
   EXPECT_GT(doubtful.counts().refused_geometry, 0u);
 }
 
+// By the drifted map the revisit is 0.2-0.6 m from the first visit's keyframes: within a radius of 1 m it is
+// found, within 5 cm none is even a candidate; the radius does not apply to an earlier map's places.
+TEST(LoopDetector, LooksForTheRevisitNearWhereTheMapPutsTheKeyFrame) {
+  RevisitedPlace s;
+  LoopDetectionParams near = immediate();
+  near.search_radius_m = 1.0;
+  LoopDetector found(s.vocabulary(), near);
+  for (const KeyFrameId id : s.ids) found.add(s.map.keyFrame(id));
+  EXPECT_TRUE(found.detect(s.map, s.ids[3], {}, s.rig, {}));
+
+  LoopDetectionParams tight = immediate();
+  tight.search_radius_m = 0.05;
+  LoopDetector missed(s.vocabulary(), tight);
+  for (const KeyFrameId id : s.ids) missed.add(s.map.keyFrame(id));
+  EXPECT_FALSE(missed.detect(s.map, s.ids[3], {}, s.rig, {}));
+  EXPECT_EQ(missed.counts().candidates, 0u);
+
+  RevisitedPlace apart(SE3(rotationFromYaw(70 * kDeg), Eigen::Vector3d(6.0, -4.0, 0.2)));
+  tight.min_age_s = 60.0;
+  LoopDetector merging(apart.vocabulary(), tight);
+  for (const Map* m : {&apart.map, &apart.second}) {
+    for (const auto& [id, kf] : m->keyFrames()) merging.add(kf);
+  }
+  EXPECT_TRUE(merging.detect(apart.second, apart.ids[3], {&apart.map}, apart.rig, {}));
+}
+
 // Map merging through place recognition: the second visit, a map of its own 70 deg and 7 m away from the
 // first's frame (past every bound a loop within one map has) and only 30 s later in its own clock's
 // terms, finds the first map's place, and where it is in that map's frame.
@@ -176,11 +202,14 @@ TEST(LoopDetector, RefusesAnEarlierMapsPlaceThatWouldTiltTheMap) {
 
 TEST(LoopDetectionParams, ReadsAndChecksKeys) {
   const LoopDetectionParams p = LoopDetectionParams::fromConfig(
-      Config::fromString("{min_age_s: 5, consistent_queries: 2, verification: {min_matches: 20}}", "t").root());
+      Config::fromString("{min_age_s: 5, consistent_queries: 2, search_radius_m: 0, verification: {min_matches: 20}}", "t")
+          .root());
   EXPECT_EQ(p.min_age_s, 5.0);
+  EXPECT_EQ(p.search_radius_m, 0.0);
   EXPECT_EQ(p.consistent_queries, 2);
   EXPECT_EQ(p.verification.min_matches, 20);
   EXPECT_THROW(LoopDetectionParams::fromConfig(Config::fromString("{consistent_queries: 0}", "t").root()), Error);
+  EXPECT_THROW(LoopDetectionParams::fromConfig(Config::fromString("{search_radius_m: -1}", "t").root()), Error);
 }
 
 }  // namespace

@@ -147,9 +147,15 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     std::size_t inliers = 0;
     const std::optional<SE3> by_loop = verify(loop_map, query, region, rig, tracking, &inliers);
     const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
+    // Why a verification was refused, for the trace log (built only when it is on).
+    const auto traceRefusal = [&](const std::string& detail) {
+      if (!spdlog::should_log(spdlog::level::trace)) return;
+      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}{}", keyframe, query.t,
+                    candidate.keyframe, inliers, by_loop ? describe(difference, query.T_world_imu.translation()) : "no pose",
+                    detail);
+    };
     if (!by_loop || !plausible(difference, query.T_world_imu.translation(), &loop_map == &map)) {
-      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}", keyframe, query.t,
-                    candidate.keyframe, inliers, by_loop ? describe(difference, query.T_world_imu.translation()) : "no pose");
+      traceRefusal("");
       ++counts_.refused_geometry;
       continue;
     }
@@ -159,9 +165,7 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
             ? verify(loop_map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
             : std::nullopt;
     if (!earlier_by_loop) {
-      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}; the keyframe before: {} inliers, no pose",
-                    keyframe, query.t, candidate.keyframe, inliers, describe(difference, query.T_world_imu.translation()),
-                    earlier_inliers);
+      traceRefusal(fmt::format("; the keyframe before: {} inliers, no pose", earlier_inliers));
       ++counts_.refused_consistency;
       continue;
     }
@@ -169,9 +173,8 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     const SE3 between = earlier_difference * difference.inverse();
     const double yaw_apart = degrees(std::abs(Pose4Dof::fromSE3(between).yaw));
     if (yaw_apart > params_.consistency_deg || shiftAt(between, by_loop->translation()) > params_.consistency_m) {
-      spdlog::trace("loop: keyframe {} (t={:.2f}) against keyframe {}: {} inliers, {}; the keyframe before disagrees "
-                    "by {:.2f} m and {:.2f} deg", keyframe, query.t, candidate.keyframe, inliers,
-                    describe(difference, query.T_world_imu.translation()), shiftAt(between, by_loop->translation()), yaw_apart);
+      traceRefusal(fmt::format("; the keyframe before disagrees by {:.2f} m and {:.2f} deg",
+                               shiftAt(between, by_loop->translation()), yaw_apart));
       ++counts_.refused_consistency;
       continue;
     }

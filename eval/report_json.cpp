@@ -91,6 +91,13 @@ json wallReportJson(const WallEvaluation& e) {
   json outcomes = json::array();  // per wall of walls.json, in file order
   for (const DetectionOutcome& outcome : e.detections) outcomes.push_back(statusName(outcome.detection));
   detection["outcomes"] = outcomes;
+  json missed = json::array();  // per FN wall: its faces (positions in walls_gt.json), length, unconfirmed walls on it
+  for (const MissedWall& m : e.missed) {
+    json faces = json::array();
+    for (std::size_t f : m.faces) faces.push_back(f);
+    missed.push_back({{"faces", faces}, {"length_m", m.length_m}, {"unconfirmed_detections", m.unconfirmed}});
+  }
+  detection["missed"] = missed;
   return {{"wall_detection", detection}, {"wall_matching", countsJson(e.matching)}};
 }
 

@@ -218,9 +218,18 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
       ++result.detection.fp;
     }
   }
+  // Where the unconfirmed walls lie, to tell a wall never fitted from one fitted but not confirmed.
+  std::vector<std::size_t> unconfirmed_on(reference.size(), 0);
+  for (const Wall& d : detected) {
+    if (d.state == "confirmed") continue;
+    if (const auto best = bestWall(d.face, ground_truth, reference, rules, nullptr)) ++unconfirmed_on[best->first];
+  }
   for (std::size_t w = 0; w < reference.size(); ++w) {
     if (!representative[w]) {
       ++result.detection.fn;
+      MissedWall missed{reference[w], 0.0, unconfirmed_on[w]};
+      for (std::size_t f : reference[w]) missed.length_m += segmentOf(ground_truth[f].face).length();
+      result.missed.push_back(std::move(missed));
       continue;
     }
     result.detections[*representative[w]].detection = DetectionStatus::kTruePositive;

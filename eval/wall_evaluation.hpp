@@ -62,6 +62,13 @@ struct DetectionOutcome {
   std::optional<std::size_t> ground_truth;  // index of the ground-truth face it lies on (closest of its wall)
 };
 
+// A reference wall no confirmed detection lies on, and what the run had of it.
+struct MissedWall {
+  std::vector<std::size_t> faces;  // indices into the ground truth
+  double length_m = 0.0;           // its faces' lengths summed
+  std::size_t unconfirmed = 0;     // tentative or rejected walls of walls.json that lie on it
+};
+
 struct WallEvaluation {
   std::size_t ground_truth_walls = 0;  // faces in walls_gt.json
   std::size_t reference_walls = 0;     // walls (groups of faces) in the reference set
@@ -71,6 +78,7 @@ struct WallEvaluation {
   Counts matching;
   std::vector<bool> in_reference;            // per ground-truth face: its wall is in the reference set
   std::vector<DetectionOutcome> detections;  // per detected wall, in file order
+  std::vector<MissedWall> missed;            // the FN walls
 };
 
 // `map_points` empty with `map_available` false skips the support filter (reported as such).

@@ -27,7 +27,12 @@ TEST(ReportJson, WallCountsAndRatios) {
   WallEvaluation walls;
   walls.detection = {3, 1, 2};
   walls.matching = {2, 0, 1};
+  walls.missed = {{{4, 5}, 6.5, 1}};
   const nlohmann::json report = wallReportJson(walls);
+  ASSERT_EQ(report["wall_detection"]["missed"].size(), 1u);
+  EXPECT_EQ(report["wall_detection"]["missed"][0]["faces"], nlohmann::json({4, 5}));
+  EXPECT_DOUBLE_EQ(report["wall_detection"]["missed"][0]["length_m"].get<double>(), 6.5);
+  EXPECT_EQ(report["wall_detection"]["missed"][0]["unconfirmed_detections"], 1);
   EXPECT_EQ(report["wall_detection"]["tp"], 3);
   EXPECT_DOUBLE_EQ(report["wall_detection"]["precision"].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(report["wall_detection"]["recall"].get<double>(), 0.6);

@@ -43,6 +43,8 @@ TEST(WallEvaluation, ReferenceSetIsVisibleSupportedNonColumnWalls) {
   EXPECT_EQ(e.in_reference, (std::vector<bool>{true, true, true, true, false, false, false}));
   EXPECT_EQ(e.detection.fn, 4u);
   EXPECT_EQ(e.detection.recall(), 0.0);
+  ASSERT_EQ(e.missed.size(), 4u);
+  EXPECT_EQ(e.missed[0].unconfirmed, 0u);
   // Without a map the support test is skipped: G joins.
   EXPECT_EQ(evaluateWalls(s.ground_truth, {}, {}, false).reference_walls, 5u);
 }
@@ -66,6 +68,10 @@ TEST(WallEvaluation, DetectionAndMatchingCounts) {
   EXPECT_EQ(e.detection.tp, 3u);  // A, B, C
   EXPECT_EQ(e.detection.fp, 3u);  // 4, 5, 8
   EXPECT_EQ(e.detection.fn, 1u);  // D (only a tentative detection)
+  ASSERT_EQ(e.missed.size(), 1u);
+  EXPECT_EQ(e.missed[0].faces, std::vector<std::size_t>{3});
+  EXPECT_DOUBLE_EQ(e.missed[0].length_m, 10.0);
+  EXPECT_EQ(e.missed[0].unconfirmed, 1u);
   EXPECT_DOUBLE_EQ(e.detection.precision(), 0.5);
   EXPECT_DOUBLE_EQ(e.detection.recall(), 0.75);
   EXPECT_NEAR(e.detection.f1(), 0.6, 1e-12);

@@ -42,18 +42,32 @@ std::vector<std::size_t> inliersOf(const Line2& line, const std::vector<Eigen::V
   return out;
 }
 
-// The largest run of inliers along the line without a gap above `max_gap`.
+VerticalPlane planeOf(const Line2& line) {
+  return VerticalPlane{std::atan2(line.normal.y(), line.normal.x()), line.distance};
+}
+
+// The largest run of inliers along the line without a gap that splits it: one above `max_gap`, unless
+// it is at most `max_closed_gap` and `gap_is_open` says it is closed.
 std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vector<Eigen::Vector3d>& points,
-                                              std::vector<std::size_t> inliers, double max_gap) {
+                                              std::vector<std::size_t> inliers, double max_gap, double max_closed_gap,
+                                              const GapIsOpen& gap_is_open) {
   const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
   std::sort(inliers.begin(), inliers.end(), [&](std::size_t a, std::size_t b) {
     return along.dot(points[a].head<2>()) < along.dot(points[b].head<2>());
   });
+  double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
+  for (std::size_t i : inliers) z_min = std::min(z_min, points[i].z()), z_max = std::max(z_max, points[i].z());
+  const auto splits = [&](std::size_t k) {
+    const Eigen::Vector2d a = points[inliers[k - 1]].head<2>(), b = points[inliers[k]].head<2>();
+    const double gap = along.dot(b - a);
+    if (gap <= max_gap) return false;
+    if (gap > max_closed_gap || !gap_is_open) return true;
+    const Eigen::Vector2d foot = line.distance * line.normal;
+    return gap_is_open(planeOf(line), foot + along.dot(a) * along, foot + along.dot(b) * along, z_min, z_max);
+  };
   std::size_t best_begin = 0, best_end = 0, begin = 0;
   for (std::size_t k = 1; k <= inliers.size(); ++k) {
-    const bool split = k == inliers.size() ||
-                       along.dot(points[inliers[k]].head<2>() - points[inliers[k - 1]].head<2>()) > max_gap;
-    if (!split) continue;
+    if (k < inliers.size() && !splits(k)) continue;
     if (k - begin > best_end - best_begin) best_begin = begin, best_end = k;
     begin = k;
   }
@@ -112,7 +126,7 @@ FittedWall describe(const Line2& fitted, const std::vector<Eigen::Vector3d>& poi
     squares += line.residual(points[i]) * line.residual(points[i]);
   }
   const Eigen::Vector2d foot = line.distance * line.normal;
-  wall.plane = VerticalPlane{std::atan2(line.normal.y(), line.normal.x()), line.distance};
+  wall.plane = planeOf(line);
   wall.p0 = foot + s_min * along;
   wall.p1 = foot + s_max * along;
   wall.rms_m = std::sqrt(squares / static_cast<double>(run.size()));
@@ -133,6 +147,7 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
   p.max_incidence_deg = node.getInRange<double>("max_incidence_deg", p.max_incidence_deg, 0.0, 90.0);
   p.max_view_angle_deg = node.getInRange<double>("max_view_angle_deg", p.max_view_angle_deg, 0.0, 90.0);
   p.max_gap_m = node.getInRange<double>("max_gap_m", p.max_gap_m, 0.0, 1000.0);
+  p.max_closed_gap_m = node.getInRange<double>("max_closed_gap_m", p.max_closed_gap_m, 0.0, 1000.0);
   p.contiguity_check = node.get<bool>("contiguity_check", p.contiguity_check);
   p.min_sample_separation_m = node.getInRange<double>("min_sample_separation_m", p.min_sample_separation_m, 0.0, 100.0);
   p.max_walls = node.getInRange<int>("max_walls", p.max_walls, 0, 10000);
@@ -143,7 +158,8 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
 
 std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
                                          const WallFitParams& params,
-                                         const std::vector<Eigen::Vector3d>& viewing_directions) {
+                                         const std::vector<Eigen::Vector3d>& viewing_directions,
+                                         const GapIsOpen& gap_is_open) {
   if (!viewing_directions.empty() && viewing_directions.size() != points.size()) {
     throw std::invalid_argument("fitVerticalWalls: one viewing direction per point");
   }
@@ -182,7 +198,9 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
     const Line2 refined = fitLine(points, inliers);
     inliers = inliersOf(refined, points, remaining, params.inlier_threshold_m);
     std::vector<std::size_t> run =
-        params.contiguity_check ? largestContiguousRun(refined, points, inliers, params.max_gap_m) : inliers;
+        params.contiguity_check
+            ? largestContiguousRun(refined, points, inliers, params.max_gap_m, params.max_closed_gap_m, gap_is_open)
+            : inliers;
     if (run.size() < 2) {
       setAside(inliers);
       ++rejections;

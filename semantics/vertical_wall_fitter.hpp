@@ -8,6 +8,7 @@
 // clutter) does not end the search: its points are set aside and the search goes on.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -29,6 +30,9 @@ struct WallFitParams {
   // the segment's midpoint. A true wall seen edge-on now is fitted again from a better place.
   double max_incidence_deg = 75.0;
   double max_gap_m = 0.6;            // a larger gap between consecutive inliers splits the segment
+  // ... unless it is at most this long and the caller finds it closed (no sight line through it): the
+  // wall's points are sparse there, it is no door. <= max_gap_m: every larger gap splits.
+  double max_closed_gap_m = 1.2;
   bool contiguity_check = true;      // off: all inliers form the wall, whatever their gaps
   double min_sample_separation_m = 0.3;  // two-point samples closer than this define no direction
   int max_walls = 12;
@@ -39,6 +43,11 @@ struct WallFitParams {
 
   static WallFitParams fromConfig(const ConfigNode& node);
 };
+
+// Whether the stretch `from`-`to` of a vertical plane, between heights z_min and z_max, is open: a door
+// or a gap the caller's sight lines pass through. Asked for gaps between max_gap_m and max_closed_gap_m.
+using GapIsOpen = std::function<bool(const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                     double z_min, double z_max)>;
 
 struct FittedWall {
   VerticalPlane plane;            // normal towards the side its points were seen from (and the viewpoint)
@@ -56,8 +65,10 @@ struct FittedWall {
 // zero direction is unknown). A wall that faces away from the viewpoint is not returned: it is the far face of
 // a partition, still in the local map from the room beyond, which the viewpoint does not see; oriented
 // by the viewpoint it was measured a partition's thickness behind the face the viewpoint does see.
+// `gap_is_open` judges the gaps that max_closed_gap_m lets bridge; without it they split.
 std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
                                          const WallFitParams& params,
-                                         const std::vector<Eigen::Vector3d>& viewing_directions = {});
+                                         const std::vector<Eigen::Vector3d>& viewing_directions = {},
+                                         const GapIsOpen& gap_is_open = {});
 
 }  // namespace mvp

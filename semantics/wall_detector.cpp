@@ -8,6 +8,7 @@ WallDetectorParams WallDetectorParams::fromConfig(const ConfigNode& node) {
   p.fit = WallFitParams::fromConfig(node.child("fit", true));
   p.track = WallTrackParams::fromConfig(node.child("track", true));
   p.occlusion = WallOcclusionParams::fromConfig(node.child("occlusion", true));
+  p.crossing = WallCrossingParams::fromConfig(node.child("crossing", true));
   p.local_radius_m = node.getInRange<double>("local_radius_m", p.local_radius_m, 0.1, 1000.0);
   return p;
 }
@@ -35,6 +36,29 @@ bool WallDetector::isWallPoint(std::uint64_t point) const {
   return it != labels_.end() && labeler_.isWall(it->second);
 }
 
+bool WallDetector::isOpenSpace(TrackedWall& wall, const std::vector<SightLine>& sight_lines) const {
+  // Outside the window neither its tally nor its extent changes (a re-fit or a merge reopens it): the
+  // last verdict stands.
+  if (tracker_.keyframesSinceRefit(wall) > static_cast<std::uint64_t>(params_.occlusion.tally_window_keyframes)) {
+    return wall.state == WallState::Rejected && !wall.crosses_stronger;
+  }
+  wall.sight_lines.add(tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
+  return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
+}
+
+bool WallDetector::crossesAStrongerWall(TrackedWall& wall) const {
+  wall.crosses_stronger = false;
+  for (const TrackedWall& other : tracker_.walls()) {
+    if (&other == &wall || other.state == WallState::Rejected) continue;
+    const bool stronger = other.best_inliers > wall.best_inliers || (other.best_inliers == wall.best_inliers && other.id < wall.id);
+    if (stronger && segmentsCross(wall.p0, wall.p1, other.p0, other.p1, params_.crossing)) {
+      wall.crosses_stronger = true;
+      break;
+    }
+  }
+  return wall.crosses_stronger;
+}
+
 std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3& T_world_body,
                                                const Eigen::Vector3d& camera_w,
                                                const std::vector<MapPointPosition>& local_points,
@@ -48,19 +72,29 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
   }
   WallFitParams fit = params_.fit;
   fit.seed = params_.fit.seed + keyframe;  // deterministic per keyframe, not the same draws every time
-  std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit, viewing_directions);
+  recent_sight_lines_.push_back(sight_lines);
+  while (recent_sight_lines_.size() > static_cast<std::size_t>(params_.occlusion.gap_window_keyframes)) {
+    recent_sight_lines_.pop_front();
+  }
+  const GapIsOpen gap_is_open = [&](const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                    double z_min, double z_max) {
+    std::size_t through = 0;
+    for (const std::vector<SightLine>& lines : recent_sight_lines_) {
+      through += linesThroughStretch(plane, from, to, z_min, z_max, lines, params_.occlusion);
+    }
+    return through >= static_cast<std::size_t>(params_.occlusion.min_through_gap);
+  };
+  std::vector<FittedWall> walls = fitVerticalWalls(wall_points, camera_w, fit, viewing_directions, gap_is_open);
   seen_through_ += std::erase_if(walls, [&](const FittedWall& w) { return isSeenThrough(w, sight_lines, params_.occlusion); });
   tracker_.update(keyframe, T_world_body, walls);
-  if (params_.occlusion.enabled && params_.occlusion.across_keyframes) {
+  const bool across_keyframes = params_.occlusion.enabled && params_.occlusion.across_keyframes;
+  if (across_keyframes || params_.crossing.enabled) {
+    crossing_ = 0;
     rejected_ = tracker_.judge([&](TrackedWall& wall) {
-      // Outside the window neither its tally nor its extent changes (a re-fit or a merge reopens it):
-      // the last verdict stands.
-      if (tracker_.keyframesSinceRefit(wall) > static_cast<std::uint64_t>(params_.occlusion.tally_window_keyframes)) {
-        return wall.state == WallState::Rejected;
-      }
-      wall.sight_lines.add(
-          tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
-      return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
+      const bool open = across_keyframes && isOpenSpace(wall, sight_lines);
+      const bool crosses = params_.crossing.enabled && crossesAStrongerWall(wall);
+      crossing_ += crosses && !open;
+      return open || crosses;
     });
   }
   return walls;

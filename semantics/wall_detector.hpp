@@ -4,12 +4,14 @@
 // points and tracks them. The pipeline module around it gives it the map's points, poses and label
 // images; walls.json and the association read its tracker.
 #include <cstdint>
+#include <deque>
 #include <unordered_map>
 #include <vector>
 
 #include "core/config/config.hpp"
 #include "semantics/point_labeler.hpp"
 #include "semantics/vertical_wall_fitter.hpp"
+#include "semantics/wall_crossing.hpp"
 #include "semantics/wall_occlusion.hpp"
 #include "semantics/wall_tracker.hpp"
 
@@ -20,9 +22,10 @@ struct WallDetectorParams {
   WallFitParams fit;
   WallTrackParams track;
   WallOcclusionParams occlusion;
+  WallCrossingParams crossing;
   double local_radius_m = 10.0;  // wall points farther than this (horizontally) from the keyframe are not fitted
 
-  // Children `labels`, `fit`, `track`, `occlusion` and the key local_radius_m, all optional.
+  // Children `labels`, `fit`, `track`, `occlusion`, `crossing` and the key local_radius_m, all optional.
   static WallDetectorParams fromConfig(const ConfigNode& node);
 };
 
@@ -51,25 +54,33 @@ class WallDetector {
   void mergePoints(const std::vector<std::pair<std::uint64_t, std::uint64_t>>& merges);
   // Fits the wall points among `local_points` (current positions, e.g. after local BA) at keyframe
   // `keyframe` whose body pose is `T_world_body` and whose camera centre is `camera_w`; fits the
-  // keyframe's own `sight_lines` see through are dropped (occlusion), and tracked walls that the sight
-  // lines of their keyframes have, together, seen through are rejected. Returns the fits kept.
+  // keyframe's own `sight_lines` see through are dropped (occlusion); tracked walls that the sight
+  // lines of their keyframes have, together, seen through, or that cross a better-supported wall are
+  // rejected. Returns the fits kept.
   std::vector<FittedWall> keyframe(std::uint64_t keyframe, const SE3& T_world_body, const Eigen::Vector3d& camera_w,
                                    const std::vector<MapPointPosition>& local_points,
                                    const std::vector<SightLine>& sight_lines = {});
   std::size_t fitsSeenThrough() const { return seen_through_; }
   std::size_t wallsRejected() const { return rejected_; }  // tracked walls rejected as open space, now
+  std::size_t wallsCrossingStronger() const { return crossing_; }  // tracked walls rejected for crossing a stronger one, now
 
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
   void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) { tracker_.carry(delta_by_keyframe); }
 
  private:
+  // The tracked wall's evidence of open space, with this keyframe's sight lines tallied.
+  bool isOpenSpace(TrackedWall& wall, const std::vector<SightLine>& sight_lines) const;
+  bool crossesAStrongerWall(TrackedWall& wall) const;
+
   WallDetectorParams params_;
   PointLabeler labeler_;
   WallTracker tracker_;
   std::unordered_map<std::uint64_t, PointLabelState> labels_;
+  std::deque<std::vector<SightLine>> recent_sight_lines_;  // the last keyframes', for the fitter's gaps
   std::size_t seen_through_ = 0;
   std::size_t rejected_ = 0;
+  std::size_t crossing_ = 0;
 };
 
 }  // namespace mvp

@@ -35,6 +35,8 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   p.min_open_m = node.getInRange<double>("min_open_m", p.min_open_m, 0.0, 1000.0);
   p.max_open_fraction = node.getInRange<double>("max_open_fraction", p.max_open_fraction, 0.0, 1.0);
   p.max_through_fraction = node.getInRange<double>("max_through_fraction", p.max_through_fraction, 0.0, 1.0);
+  p.min_through_gap = node.getInRange<int>("min_through_gap", p.min_through_gap, 1, 1000000);
+  p.gap_window_keyframes = node.getInRange<int>("gap_window_keyframes", p.gap_window_keyframes, 1, 1000);
   return p;
 }
 
@@ -90,9 +92,15 @@ bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2
          static_cast<double>(open) > params.max_open_fraction * static_cast<double>(open + solid);
 }
 
+std::size_t linesThroughStretch(const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                double z_min, double z_max, const std::vector<SightLine>& sight_lines,
+                                const WallOcclusionParams& params) {
+  return tallySightLines(plane, from, to, z_min, z_max, sight_lines, params).through.size();
+}
+
 std::size_t seeThroughCount(const FittedWall& wall, const std::vector<SightLine>& sight_lines,
                             const WallOcclusionParams& params) {
-  return tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params).through.size();
+  return linesThroughStretch(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params);
 }
 
 bool isSeenThrough(const FittedWall& wall, const std::vector<SightLine>& sight_lines, const WallOcclusionParams& params) {

@@ -33,6 +33,10 @@ struct WallOcclusionParams {
   double max_open_fraction = 0.5;         // of the stretches with evidence (open or with lines ending)
   // Or more lines through it than this fraction of all that met it (1 = never).
   double max_through_fraction = 1.0;
+  // A gap in a fit's points that the fitter may bridge (fit.max_closed_gap_m) is open, a door, when at
+  // least this many sight lines of the last gap_window_keyframes keyframes pass through it.
+  int min_through_gap = 1;
+  int gap_window_keyframes = 5;
 
   static WallOcclusionParams fromConfig(const ConfigNode& node);
 };
@@ -59,6 +63,12 @@ SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d
 // True when a tracked wall's tally over keyframes says it is open space along most of the segment p0-p1.
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                 const SightLineTally& tally, const WallOcclusionParams& params);
+
+// Sight lines that pass through the stretch from-to of the plane (between z_min and z_max) to a point
+// behind it: in a gap of a fit's points, a door or open space rather than a stretch of wall with few points.
+std::size_t linesThroughStretch(const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                double z_min, double z_max, const std::vector<SightLine>& sight_lines,
+                                const WallOcclusionParams& params);
 
 // Sight lines that pass through the wall's segment (within its extent and height) to a point behind it.
 std::size_t seeThroughCount(const FittedWall& wall, const std::vector<SightLine>& sight_lines,

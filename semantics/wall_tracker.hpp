@@ -54,6 +54,7 @@ struct TrackedWall {
   // Where the sight lines of the keyframes around its re-fits passed through it and ended on it (world,
   // horizontal; the occlusion check across keyframes).
   SightLineTally sight_lines;
+  bool crosses_stronger = false;  // it crosses a better-supported wall, now (wall_crossing.hpp)
   std::vector<WallMeasurement> measurements;  // one per observing keyframe, in keyframe order
   std::uint64_t last_keyframe = 0;
   std::uint64_t last_update = 0;  // index of the update() call that last re-fitted it

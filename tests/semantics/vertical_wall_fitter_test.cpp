@@ -71,6 +71,38 @@ TEST(VerticalWallFitter, ContiguityCheckSplitsCollinearWallsSeparatedByAGap) {
   EXPECT_NEAR((joined[0].p1 - joined[0].p0).norm(), 9.0, 0.2);
 }
 
+TEST(VerticalWallFitter, BridgesAGapUpToMaxClosedGapOnlyWhenTheCallerFindsItClosed) {
+  std::mt19937 rng(6);
+  std::vector<Eigen::Vector3d> points;
+  addWall({0, 0}, {3, 0}, 60, 0.01, rng, &points);
+  addWall({3.9, 0}, {7, 0}, 60, 0.01, rng, &points);  // a 0.9 m gap: a door, or a stretch with no points
+  WallFitParams params;
+  params.max_closed_gap_m = 1.2;
+  std::vector<std::pair<double, double>> asked;  // the gaps' ends along x
+  const auto judge = [&](bool open) {
+    return [&asked, open](const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to, double z_min,
+                          double z_max) {
+      EXPECT_NEAR(std::abs(plane.normal().y()), 1.0, 1e-3);
+      EXPECT_LT(z_min, z_max);
+      asked.emplace_back(std::min(from.x(), to.x()), std::max(from.x(), to.x()));
+      return open;
+    };
+  };
+  const auto closed = fitVerticalWalls(points, {4, 3, 1.3}, params, {}, judge(false));
+  ASSERT_EQ(closed.size(), 1u);
+  EXPECT_NEAR((closed[0].p1 - closed[0].p0).norm(), 7.0, 0.2);
+  ASSERT_FALSE(asked.empty());
+  EXPECT_NEAR(asked.front().first, 3.0, 0.2);
+  EXPECT_NEAR(asked.front().second, 3.9, 0.2);
+
+  EXPECT_EQ(fitVerticalWalls(points, {4, 3, 1.3}, params, {}, judge(true)).size(), 2u);
+  EXPECT_EQ(fitVerticalWalls(points, {4, 3, 1.3}, params).size(), 2u);  // nobody to ask: split
+  params.max_closed_gap_m = 0.8;  // the gap is longer: split without asking
+  asked.clear();
+  EXPECT_EQ(fitVerticalWalls(points, {4, 3, 1.3}, params, {}, judge(false)).size(), 2u);
+  EXPECT_TRUE(asked.empty());
+}
+
 TEST(VerticalWallFitter, ScatteredPointsOnALineAreNoWall) {
   // 30 points spread one every 0.8 m along a line: never a contiguous segment of 20.
   std::vector<Eigen::Vector3d> points;

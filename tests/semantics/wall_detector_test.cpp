@@ -135,6 +135,65 @@ TEST(WallDetector, DropsAWallThatTheSightLinesOfItsKeyframesPassThrough) {
   EXPECT_EQ(wallsAfterSightLines(4, 4), Walls(0, 1));
 }
 
+TEST(WallDetector, RejectsAWallThatCrossesABetterSupportedOne) {
+  for (const bool check : {false, true}) {
+    WallDetectorParams params;
+    params.crossing.enabled = check;
+    WallDetector detector{params};
+    const Eigen::Vector3d camera(2, 0, 1.3);
+    std::vector<MapPointPosition> points;
+    const auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, int count) {
+      for (int i = 0; i < count; ++i) {
+        const Eigen::Vector2d q = a + (b - a) * i / (count - 1.0);
+        const Eigen::Vector3d p(q.x(), q.y(), 0.5 + 2.0 * ((i * 7) % count) / count);
+        points.push_back({points.size(), p, (p - camera).normalized()});
+      }
+    };
+    add({0.05, 2.0}, {3.95, 2.0}, 60);  // the wall
+    add({0.5, 1.0}, {3.5, 3.0}, 30);    // a diagonal through it, an X
+    std::vector<LabelledObservation> seen;
+    for (const MapPointPosition& p : points) seen.push_back({p.point, p.position_w, camera, p.viewing_normal_w, SemanticClass::Wall});
+    for (int k = 0; k < 5; ++k) detector.observe(seen);
+    for (std::uint64_t kf = 0; kf < 4; ++kf) detector.keyframe(kf, SE3(Eigen::Matrix3d::Identity(), camera), camera, points);
+    const auto confirmed = detector.tracker().confirmed();
+    ASSERT_EQ(confirmed.size(), check ? 1u : 2u);
+    if (check) {
+      EXPECT_NEAR(std::abs(confirmed[0]->plane.normal().y()), 1.0, 1e-3);  // the wall stays
+      EXPECT_EQ(detector.wallsCrossingStronger(), 1u);
+    }
+  }
+}
+
+// Two runs of wall points on y = 2 (x 0-3 and 3.9-7), a 0.9 m gap between them, fitted from (3.5, 0, 1.3)
+// whose sight lines pass `through` times through the gap to points 3 m behind it. The walls fitted.
+std::size_t wallsFittedAcrossAGap(int through, int min_through_gap = 1) {
+  WallDetectorParams params;
+  params.occlusion.min_through_gap = min_through_gap;
+  WallDetector detector{params};
+  const Eigen::Vector3d camera(3.5, 0, 1.3);
+  std::vector<MapPointPosition> row;
+  for (int i = 0; i < 60; ++i) {
+    const double x = i < 30 ? 3.0 * i / 29.0 : 3.9 + 3.1 * (i - 30) / 29.0;
+    const Eigen::Vector3d p(x, 2.0, 0.5 + 2.0 * ((i * 7) % 30) / 30.0);
+    row.push_back({static_cast<std::uint64_t>(i), p, (p - camera).normalized()});
+  }
+  for (int k = 0; k < 5; ++k) {
+    std::vector<LabelledObservation> seen;
+    for (const MapPointPosition& p : row) seen.push_back({p.point, p.position_w, camera, p.viewing_normal_w, SemanticClass::Wall});
+    detector.observe(seen);
+  }
+  std::vector<SightLine> lines;
+  for (int i = 0; i < through; ++i) lines.push_back({camera, Eigen::Vector3d(3.4 + 0.1 * i, 5.0, 1.3)});
+  return detector.keyframe(0, SE3(Eigen::Matrix3d::Identity(), camera), camera, row, lines).size();
+}
+
+TEST(WallDetector, BridgesAGapInAWallUnlessSightLinesPassThroughIt) {
+  EXPECT_EQ(wallsFittedAcrossAGap(0), 1u);
+  EXPECT_EQ(wallsFittedAcrossAGap(1), 2u);     // one line through it: a door
+  EXPECT_EQ(wallsFittedAcrossAGap(1, 2), 1u);  // unless one line may be a triangulation outlier
+  EXPECT_EQ(wallsFittedAcrossAGap(3, 2), 2u);
+}
+
 TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
   WallDetector detector{WallDetectorParams{}};
   const Eigen::Vector3d point(3.0, 0.0, 1.5), camera(0.0, 0.0, 1.3);
@@ -158,10 +217,17 @@ TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
 
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
-      "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04}\ntrack: {confirm_fits: 4}\nlocal_radius_m: 6\n", "w.yaml");
+      "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04, max_closed_gap_m: 1.2}\ntrack: {confirm_fits: 4}\n"
+      "occlusion: {min_through_gap: 3, gap_window_keyframes: 4}\ncrossing: {enabled: false}\n"
+      "local_radius_m: 6\n",
+      "w.yaml");
   const WallDetectorParams p = WallDetectorParams::fromConfig(config.root());
   EXPECT_EQ(p.labels.saturation, 7);
   EXPECT_DOUBLE_EQ(p.fit.inlier_threshold_m, 0.04);
+  EXPECT_DOUBLE_EQ(p.fit.max_closed_gap_m, 1.2);
+  EXPECT_EQ(p.occlusion.min_through_gap, 3);
+  EXPECT_EQ(p.occlusion.gap_window_keyframes, 4);
+  EXPECT_FALSE(p.crossing.enabled);
   EXPECT_EQ(p.track.confirm_fits, 4);
   EXPECT_DOUBLE_EQ(p.local_radius_m, 6.0);
   EXPECT_NO_THROW(config.rejectUnusedKeys());

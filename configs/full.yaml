@@ -7,9 +7,10 @@ base: walls.yaml
 modules:
   # The plan integration keeps the wall module's earlier operating point (local-map views, 20 points per
   # segment split at every gap over 0.6 m, no view-angle tests, no occlusion check across keyframes, no
-  # crossing test, labels of fused points lost): with the new one (walls.yaml) its matches on the e2e short sequence were all right, yet
-  # the write-back left the plan-frame APE 2 cm worse than without the plan, where the earlier walls
-  # improve it by 2.5 cm. That is issue 11's write-back problem (docs/walls.md).
+  # crossing test, labels of fused points lost): with the new one (walls.yaml) its matches on the e2e
+  # short sequence were all right, yet the write-back left the plan-frame APE 2 cm worse than without
+  # the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's write-back problem
+  # (docs/walls.md).
   - name: slam
     params:
       slam: {map_view_radius_m: 0.0}

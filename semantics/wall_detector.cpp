@@ -89,10 +89,11 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
   tracker_.update(keyframe, T_world_body, walls);
   const bool across_keyframes = params_.occlusion.enabled && params_.occlusion.across_keyframes;
   if (across_keyframes || params_.crossing.enabled) {
-    crossing_ = 0;
-    rejected_ = tracker_.judge([&](TrackedWall& wall) {
+    open_space_ = crossing_ = 0;
+    tracker_.judge([&](TrackedWall& wall) {
       const bool open = across_keyframes && isOpenSpace(wall, sight_lines);
       const bool crosses = params_.crossing.enabled && crossesAStrongerWall(wall);
+      open_space_ += open;
       crossing_ += crosses && !open;
       return open || crosses;
     });

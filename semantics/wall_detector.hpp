@@ -61,7 +61,7 @@ class WallDetector {
                                    const std::vector<MapPointPosition>& local_points,
                                    const std::vector<SightLine>& sight_lines = {});
   std::size_t fitsSeenThrough() const { return seen_through_; }
-  std::size_t wallsRejected() const { return rejected_; }  // tracked walls rejected as open space, now
+  std::size_t wallsRejected() const { return open_space_; }  // tracked walls rejected as open space, now
   std::size_t wallsCrossingStronger() const { return crossing_; }  // tracked walls rejected for crossing a stronger one, now
 
   bool isWallPoint(std::uint64_t point) const;
@@ -79,7 +79,7 @@ class WallDetector {
   std::unordered_map<std::uint64_t, PointLabelState> labels_;
   std::deque<std::vector<SightLine>> recent_sight_lines_;  // the last keyframes', for the fitter's gaps
   std::size_t seen_through_ = 0;
-  std::size_t rejected_ = 0;
+  std::size_t open_space_ = 0;
   std::size_t crossing_ = 0;
 };
 

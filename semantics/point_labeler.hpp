@@ -3,8 +3,8 @@
 // each observation passes the depth band, the gravity filter demotes a wall label when the point's
 // viewing normal (mean viewing direction) is near vertical, i.e. the point is seen from above or below
 // as floor and ceiling are (boundary bleed-through), and a saturating hysteresis counter decides the
-// label, so it flips only under sustained contrary evidence. New points are withheld (never wall) until
-// they have enough labelled observations. Each part can be switched off for ablations.
+// label, so it flips only under sustained contrary evidence. New points can be withheld (never wall)
+// until they have enough labelled observations. Each part can be switched off for ablations.
 #include <Eigen/Core>
 
 #include "core/config/config.hpp"
@@ -21,8 +21,9 @@ struct PointLabelerParams {
   bool depth_band = true;
   double depth_min_m = 0.5;
   double depth_max_m = 8.0;
-  bool withholding = true;
-  int withhold_observations = 3;  // labelled observations before a point may be a wall point
+  // Off: on the replays' maps withholding cost recall without removing false walls (docs/parameters.md).
+  bool withholding = false;
+  int withhold_observations = 3;  // labelled observations before a point may be a wall point, when on
   // A point the SLAM fused into another passes its labels on (off: they are lost with its id, as before).
   bool carry_over_fused = true;
 

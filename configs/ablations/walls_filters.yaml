@@ -23,13 +23,13 @@ modules:
       segmenter: {type: dataset_labels}
       file: walls_no_depth_band.json
       labels: {depth_band: false}
-  - name: walls_no_withholding   # new points are wall points from their first wall label
+  - name: walls_withholding   # new points no wall points until 3 labelled observations (off as shipped)
     type: wall_detection
     params:
       segmenter: {type: dataset_labels}
-      file: walls_no_withholding.json
-      labels: {withholding: false}
-  - name: walls_no_filters   # all four label filters off
+      file: walls_withholding.json
+      labels: {withholding: true}
+  - name: walls_no_filters   # all label filters off (withholding is as shipped)
     type: wall_detection
     params:
       segmenter: {type: dataset_labels}

@@ -24,14 +24,14 @@ std::string decisions(const PointLabeler& labeler, const std::string& labels) {
 
 TEST(PointLabeler, HysteresisIgnoresIsolatedContraryLabels) {
   const PointLabeler labeler{PointLabelerParams{}};
-  // Withheld for 3 observations, wall from then on; single (and double) floor labels do not flip it.
-  EXPECT_EQ(decisions(labeler, "wwwwwfwwwffwwfw"), "..WWWWWWWWWWWWW");
+  // Wall from the second wall label on; single (and double) floor labels do not flip it.
+  EXPECT_EQ(decisions(labeler, "wwwwwfwwwffwwfw"), ".WWWWWWWWWWWWWW");
   // Sustained contrary evidence does flip it: from saturation (+5) the counter must reach -2.
-  EXPECT_EQ(decisions(labeler, "wwwwwwwfffffff"), "..WWWWWWWWWWW.");
+  EXPECT_EQ(decisions(labeler, "wwwwwwwfffffff"), ".WWWWWWWWWWWW.");
 }
 
-// A point the SLAM fused into another: the evidence of both counts, so the kept point is no longer
-// withheld and a weak contrary label of its own does not outvote the merged one's.
+// A point the SLAM fused into another: the evidence of both counts, so the kept point's single wall
+// label is no longer alone and a weak contrary label of its own does not outvote the merged one's.
 TEST(PointLabeler, AFusedPointKeepsTheEvidenceOfBoth) {
   const PointLabeler labeler{PointLabelerParams{}};
   const auto feed = [&](const std::string& labels) {
@@ -42,7 +42,7 @@ TEST(PointLabeler, AFusedPointKeepsTheEvidenceOfBoth) {
     return state;
   };
   const PointLabelState kept = feed("w"), merged = feed("wwww");
-  EXPECT_FALSE(labeler.isWall(kept));  // withheld: one observation
+  EXPECT_FALSE(labeler.isWall(kept));  // one wall label: below the flip margin
   const PointLabelState joined = labeler.merge(kept, merged);
   EXPECT_EQ(joined.observations, 5);
   EXPECT_EQ(joined.counter, 5);
@@ -55,11 +55,12 @@ TEST(PointLabeler, AFusedPointKeepsTheEvidenceOfBoth) {
 TEST(PointLabeler, WithoutHysteresisTheLastLabelWins) {
   PointLabelerParams params;
   params.hysteresis = false;
-  EXPECT_EQ(decisions(PointLabeler(params), "wwwwfw"), "..WW.W");
+  EXPECT_EQ(decisions(PointLabeler(params), "wwwwfw"), "WWWW.W");
 }
 
 TEST(PointLabeler, WithholdingKeepsNewPointsOutUntilTheirLabelIsStable) {
-  PointLabelerParams params;
+  PointLabelerParams params;  // off as shipped
+  params.withholding = true;
   params.withhold_observations = 6;
   EXPECT_EQ(decisions(PointLabeler(params), "wwwwwww"), ".....WW");
   params.withholding = false;

@@ -103,6 +103,7 @@ class WallDetectionModule : public Module {
             {"fits_seen_through", detector_ ? detector_->fitsSeenThrough() : 0},
             {"walls_rejected_seen_through", detector_ ? detector_->wallsRejected() : 0},
             {"walls_rejected_crossing", detector_ ? detector_->wallsCrossingStronger() : 0},
+            {"walls_split_at_doorways", detector_ ? detector_->wallsSplitAtDoorways() : 0},
             {"local_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(local_points_) / keyframes_fitted_ : 0.0},
             {"wall_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(wall_points_) / keyframes_fitted_ : 0.0},
             {"walls_written", walls_written_},

@@ -43,6 +43,7 @@ bool WallDetector::isOpenSpace(TrackedWall& wall, const std::vector<SightLine>& 
     return wall.state == WallState::Rejected && !wall.crosses_stronger;
   }
   wall.sight_lines.add(tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
+  wall.stretches = stretchesOf(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
   return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
 }
 
@@ -96,6 +97,11 @@ std::vector<FittedWall> WallDetector::keyframe(std::uint64_t keyframe, const SE3
       open_space_ += open;
       crossing_ += crosses && !open;
       return open || crosses;
+    });
+  }
+  if (across_keyframes) {
+    doorways_ += tracker_.splitAtDoorways([&](const TrackedWall& wall) {
+      return doorwayIn(wall.stretches, (wall.p1 - wall.p0).norm(), params_.occlusion);
     });
   }
   return walls;

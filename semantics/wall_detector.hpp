@@ -63,6 +63,7 @@ class WallDetector {
   std::size_t fitsSeenThrough() const { return seen_through_; }
   std::size_t wallsRejected() const { return open_space_; }  // tracked walls rejected as open space, now
   std::size_t wallsCrossingStronger() const { return crossing_; }  // tracked walls rejected for crossing a stronger one, now
+  std::size_t wallsSplitAtDoorways() const { return doorways_; }  // splits so far
 
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
@@ -81,6 +82,7 @@ class WallDetector {
   std::size_t seen_through_ = 0;
   std::size_t open_space_ = 0;
   std::size_t crossing_ = 0;
+  std::size_t doorways_ = 0;
 };
 
 }  // namespace mvp

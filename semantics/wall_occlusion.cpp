@@ -37,6 +37,10 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   p.max_through_fraction = node.getInRange<double>("max_through_fraction", p.max_through_fraction, 0.0, 1.0);
   p.min_through_gap = node.getInRange<int>("min_through_gap", p.min_through_gap, 1, 1000000);
   p.gap_window_keyframes = node.getInRange<int>("gap_window_keyframes", p.gap_window_keyframes, 1, 1000);
+  p.split_at_doors = node.get<bool>("split_at_doors", p.split_at_doors);
+  p.door_min_m = node.getInRange<double>("door_min_m", p.door_min_m, 0.0, 100.0);
+  p.door_min_open = node.getInRange<int>("door_min_open", p.door_min_open, 1, 1000000);
+  p.door_min_piece_m = node.getInRange<double>("door_min_piece_m", p.door_min_piece_m, 0.0, 1000.0);
   return p;
 }
 
@@ -65,12 +69,8 @@ SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d
   return tally;
 }
 
-bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                const SightLineTally& tally, const WallOcclusionParams& params) {
-  if (!params.enabled || !params.across_keyframes) return false;
-  if (tally.through.size() < static_cast<std::size_t>(params.min_through_tracked)) return false;
-  const double lines = static_cast<double>(tally.through.size() + tally.ending.size());
-  if (static_cast<double>(tally.through.size()) > params.max_through_fraction * lines) return true;
+std::string stretchesOf(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                        const SightLineTally& tally, const WallOcclusionParams& params) {
   const auto [along, e0, e1] = extentOf(plane, p0, p1);
   const std::size_t bins = static_cast<std::size_t>(std::ceil((e1 - e0) / params.bin_m)) + 1;
   std::vector<int> through(bins, 0), ending(bins, 0);
@@ -81,15 +81,48 @@ bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2
   };
   for (const Eigen::Vector2d& p : tally.through) if (const auto b = bin(p)) ++through[*b];
   for (const Eigen::Vector2d& p : tally.ending) if (const auto b = bin(p)) ++ending[*b];
-  // A stretch is open when more lines passed through it than ended on it (a stray point on a door frame
-  // or a mis-triangulated one does not close it), solid otherwise if any line ended on it.
-  std::size_t open = 0, solid = 0;
+  std::string stretches(bins, '.');
   for (std::size_t b = 0; b < bins; ++b) {
-    if (through[b] > ending[b]) ++open;
-    else if (ending[b] > 0) ++solid;
+    if (through[b] > ending[b]) stretches[b] = 'o';
+    else if (ending[b] > 0) stretches[b] = 's';
   }
-  return static_cast<double>(open) * params.bin_m >= params.min_open_m &&
-         static_cast<double>(open) > params.max_open_fraction * static_cast<double>(open + solid);
+  if (along.dot(p0) > along.dot(p1)) std::reverse(stretches.begin(), stretches.end());
+  return stretches;
+}
+
+std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, const WallOcclusionParams& params) {
+  if (!params.enabled || !params.across_keyframes || !params.split_at_doors) return std::nullopt;
+  const auto solid_within = [&](std::size_t begin, std::size_t end) {
+    return std::find(stretches.begin() + static_cast<long>(begin), stretches.begin() + static_cast<long>(end), 's') !=
+           stretches.begin() + static_cast<long>(end);
+  };
+  std::optional<Doorway> best;
+  for (std::size_t begin = 0; begin < stretches.size();) {
+    if (stretches[begin] == 's') { ++begin; continue; }
+    std::size_t end = begin;
+    while (end < stretches.size() && stretches[end] != 's') ++end;
+    const auto open = std::count(stretches.begin() + static_cast<long>(begin), stretches.begin() + static_cast<long>(end), 'o');
+    const double from = static_cast<double>(begin) * params.bin_m, to = static_cast<double>(end) * params.bin_m;
+    if (open >= params.door_min_open && to - from >= params.door_min_m && from >= params.door_min_piece_m &&
+        length_m - to >= params.door_min_piece_m && solid_within(0, begin) && solid_within(end, stretches.size()) &&
+        (!best || to - from > best->to_m - best->from_m)) {
+      best = Doorway{from, to, begin, end};
+    }
+    begin = end;
+  }
+  return best;
+}
+
+bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                const SightLineTally& tally, const WallOcclusionParams& params) {
+  if (!params.enabled || !params.across_keyframes) return false;
+  if (tally.through.size() < static_cast<std::size_t>(params.min_through_tracked)) return false;
+  const double lines = static_cast<double>(tally.through.size() + tally.ending.size());
+  if (static_cast<double>(tally.through.size()) > params.max_through_fraction * lines) return true;
+  const std::string stretches = stretchesOf(plane, p0, p1, tally, params);
+  const auto open = static_cast<double>(std::count(stretches.begin(), stretches.end(), 'o'));
+  const auto solid = static_cast<double>(std::count(stretches.begin(), stretches.end(), 's'));
+  return open * params.bin_m >= params.min_open_m && open > params.max_open_fraction * (open + solid);
 }
 
 std::size_t linesThroughStretch(const VerticalPlane& plane, const Eigen::Vector2d& from, const Eigen::Vector2d& to,

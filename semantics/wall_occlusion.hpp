@@ -8,6 +8,8 @@
 // lines mostly pass through make up most of the stretches with any evidence (or, optionally, when a given
 // fraction of all its lines pass through).
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -37,6 +39,13 @@ struct WallOcclusionParams {
   // least this many sight lines of the last gap_window_keyframes keyframes pass through it.
   int min_through_gap = 1;
   int gap_window_keyframes = 5;
+  // A tracked wall is split at a doorway its stretches show: a run of stretches without solid evidence
+  // at least door_min_m long (more than the tracker's extent gap, so the pieces stay apart) holding at
+  // least door_min_open open ones, between pieces of at least door_min_piece_m with solid stretches.
+  bool split_at_doors = true;
+  double door_min_m = 0.75;
+  int door_min_open = 2;
+  double door_min_piece_m = 1.0;
 
   static WallOcclusionParams fromConfig(const ConfigNode& node);
 };
@@ -60,6 +69,18 @@ struct SightLineTally {
 SightLineTally tallySightLines(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                double z_min, double z_max, const std::vector<SightLine>& sight_lines,
                                const WallOcclusionParams& params);
+// The segment p0-p1 in bin_m stretches, from p0: 'o' open (more lines passed through than ended on it; a
+// stray point on a door frame or a mis-triangulated one does not close it), 's' solid (a line ended on it,
+// at least as many as passed), '.' no evidence.
+std::string stretchesOf(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                        const SightLineTally& tally, const WallOcclusionParams& params);
+// The doorway of the stretches of a wall length_m long (split_at_doors), as distances from p0: [from_m,
+// to_m]; the longest one when several qualify.
+struct Doorway {
+  double from_m = 0.0, to_m = 0.0;
+  std::size_t begin = 0, end = 0;  // its stretches, [begin, end)
+};
+std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, const WallOcclusionParams& params);
 // True when a tracked wall's tally over keyframes says it is open space along most of the segment p0-p1.
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                 const SightLineTally& tally, const WallOcclusionParams& params);

@@ -153,6 +153,38 @@ std::size_t WallTracker::judge(const std::function<bool(TrackedWall&)>& seen_thr
   return rejected;
 }
 
+std::size_t WallTracker::splitAtDoorways(const std::function<std::optional<Doorway>(const TrackedWall&)>& doorway) {
+  std::vector<TrackedWall> pieces;
+  for (TrackedWall& wall : walls_) {
+    if (wall.state == WallState::Rejected) continue;
+    const std::optional<Doorway> door = doorway(wall);
+    if (!door) continue;
+    const Eigen::Vector2d start = wall.p0, u = (wall.p1 - wall.p0).normalized();
+    TrackedWall near = wall, far = wall;
+    near.p1 = start + door->from_m * u;
+    far.p0 = start + door->to_m * u;
+    near.stretches = wall.stretches.substr(0, door->begin);
+    far.stretches = wall.stretches.substr(std::min(door->end, wall.stretches.size()));
+    const auto keep = [&](std::vector<Eigen::Vector2d>* points, bool near_side) {
+      std::erase_if(*points, [&](const Eigen::Vector2d& p) {
+        const double t = u.dot(p - start);
+        return near_side ? t > door->from_m : t < door->to_m;
+      });
+    };
+    keep(&near.sight_lines.through, true);
+    keep(&near.sight_lines.ending, true);
+    keep(&far.sight_lines.through, false);
+    keep(&far.sight_lines.ending, false);
+    if (far.sight_lines.ending.size() > near.sight_lines.ending.size()) std::swap(near, far);
+    far.id = next_id_++;
+    wall = std::move(near);
+    pieces.push_back(std::move(far));
+  }
+  const std::size_t split = pieces.size();
+  for (TrackedWall& piece : pieces) walls_.push_back(std::move(piece));
+  return split;
+}
+
 void WallTracker::carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) {
   for (TrackedWall& wall : walls_) {
     const auto it = delta_by_keyframe.find(bestMeasurement(wall).keyframe);

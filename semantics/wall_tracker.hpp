@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -54,6 +55,7 @@ struct TrackedWall {
   // Where the sight lines of the keyframes around its re-fits passed through it and ended on it (world,
   // horizontal; the occlusion check across keyframes).
   SightLineTally sight_lines;
+  std::string stretches;  // its extent in stretches as the last open-space judgement saw them (stretchesOf)
   bool crosses_stronger = false;  // it crosses a better-supported wall, now (wall_crossing.hpp)
   std::vector<WallMeasurement> measurements;  // one per observing keyframe, in keyframe order
   std::uint64_t last_keyframe = 0;
@@ -78,6 +80,11 @@ class WallTracker {
   // Lets `seen_through` look at (and update) every wall: those it says are open space become Rejected, the
   // others leave Rejected (confirmed again when re-fitted often enough). Returns how many are rejected.
   std::size_t judge(const std::function<bool(TrackedWall&)>& seen_through);
+  // Splits every wall not rejected at the doorway `doorway` finds in it (distances from its p0): a wall
+  // does not run through a door. Both pieces keep the plane, the measurements and the state; the sight
+  // lines and the stretches go with the piece they met, and the piece more lines ended on keeps the id.
+  // Returns how many walls were split.
+  std::size_t splitAtDoorways(const std::function<std::optional<Doorway>(const TrackedWall&)>& doorway);
 
  private:
   bool sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,

@@ -27,6 +27,7 @@ nlohmann::json wallsJson(const std::vector<TrackedWall>& walls, const std::map<i
                    {"observers", observers},
                    {"best_inliers", wall.best_inliers},
                    {"plan_face", plan_face}};
+    if (!wall.stretches.empty()) entry["stretches"] = wall.stretches;
     if (!wall.measurements.empty()) {
       const std::uint64_t reference = bestMeasurement(wall).keyframe;
       entry["reference_keyframe"] = reference;

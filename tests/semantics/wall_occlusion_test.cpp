@@ -91,5 +91,35 @@ TEST(WallOcclusion, AWallIsRejectedWhenLinesPassThroughMostOfItNotThroughADoor) 
   EXPECT_FALSE(rejected(tallyAlong(0.0, 4.0)));
 }
 
+TEST(WallOcclusion, StretchesReadFromP0AndShowTheDoor) {
+  const WallOcclusionParams params;
+  const FittedWall wall = wallAhead();
+  const SightLineTally tally = tallyAlong(1.5, 2.5);
+  EXPECT_EQ(stretchesOf(wall.plane, wall.p0, wall.p1, tally, params), "ssssss" "oooo" "ssssss" ".");
+  EXPECT_EQ(stretchesOf(wall.plane, wall.p1, wall.p0, tally, params), "." "ssssss" "oooo" "ssssss");
+  EXPECT_EQ(stretchesOf(wall.plane, wall.p0, wall.p1, SightLineTally{}, params), std::string(17, '.'));
+}
+
+TEST(WallOcclusion, ADoorwayNeedsOpenStretchesBetweenTwoSolidPieces) {
+  WallOcclusionParams params;  // >= 0.75 m without solid stretches, 2 of them open, pieces >= 1 m
+  const auto door = doorwayIn("ssss" "s.oo" "ssss" "ss", 3.5, params);
+  ASSERT_TRUE(door.has_value());
+  EXPECT_DOUBLE_EQ(door->from_m, 1.25);
+  EXPECT_DOUBLE_EQ(door->to_m, 2.0);
+  EXPECT_EQ(door->begin, 5u);
+  EXPECT_EQ(door->end, 8u);
+  EXPECT_FALSE(doorwayIn("sssss" "oo" "sssss", 3.0, params));       // 0.5 m: no door the tracker keeps apart
+  EXPECT_TRUE(doorwayIn("sssss" "o..o" "sssss", 3.5, params));      // two open of four
+  EXPECT_FALSE(doorwayIn("sssss" "...o" "sssss", 3.5, params));     // one open stretch: no evidence
+  EXPECT_FALSE(doorwayIn("sss" "oooo" "sssssss", 3.5, params));     // a 0.75 m piece before it
+  EXPECT_FALSE(doorwayIn("...." "oooo" "ssssss", 3.5, params));     // nothing solid before it
+  // The longest of two.
+  const auto longest = doorwayIn("ssss" "ooo" "ssss" "ooooo" "ssss", 5.0, params);
+  ASSERT_TRUE(longest.has_value());
+  EXPECT_DOUBLE_EQ(longest->from_m, 2.75);
+  params.split_at_doors = false;
+  EXPECT_FALSE(doorwayIn("ssss" "s.oo" "ssss" "ss", 3.5, params));
+}
+
 }  // namespace
 }  // namespace mvp

@@ -109,6 +109,45 @@ TEST(WallTracker, KeepsThePiecesOfAWallEitherSideOfADoorApart) {
   EXPECT_EQ(close.walls().size(), 1u);
 }
 
+TEST(WallTracker, SplitsAWallAtADoorwayAndTheRefitsOfOnePieceStayWithIt) {
+  // The wall x = 2 from y = 0 to 4, fitted across a door at y 1.25-2.25 (a gap the fitter bridged).
+  WallTracker tracker{WallTrackParams{}};
+  for (std::uint64_t kf = 1; kf <= 3; ++kf) tracker.update(kf, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0}, {2, 4}, 40)});
+  ASSERT_EQ(tracker.confirmed().size(), 1u);
+  const int id = tracker.walls()[0].id;
+  tracker.judge([](TrackedWall& wall) {  // the sight lines as the occlusion check would have tallied them
+    for (double y : {0.5, 0.7}) wall.sight_lines.ending.push_back({2, y});
+    for (double y : {2.5, 3.0, 3.5}) wall.sight_lines.ending.push_back({2, y});
+    wall.sight_lines.through.push_back({2, 1.7});
+    wall.stretches = "sssss" "oooo" "sssssss" ".";
+    return false;
+  });
+  EXPECT_EQ(tracker.splitAtDoorways([](const TrackedWall& w) -> std::optional<Doorway> {
+    if (w.stretches.size() < 16) return std::nullopt;
+    return Doorway{1.25, 2.25, 5, 9};
+  }), 1u);
+  ASSERT_EQ(tracker.confirmed().size(), 2u);
+  const TrackedWall& kept = tracker.walls()[0];   // more lines ended on the far piece: it keeps the id
+  const TrackedWall& piece = tracker.walls()[1];
+  EXPECT_EQ(kept.id, id);
+  EXPECT_NE(piece.id, id);
+  EXPECT_NEAR(kept.p0.y(), 2.25, 1e-12);
+  EXPECT_NEAR(kept.p1.y(), 4.0, 1e-12);
+  EXPECT_NEAR(piece.p0.y(), 0.0, 1e-12);
+  EXPECT_NEAR(piece.p1.y(), 1.25, 1e-12);
+  EXPECT_EQ(kept.stretches, "sssssss.");
+  EXPECT_EQ(piece.stretches, "sssss");
+  EXPECT_EQ(kept.sight_lines.ending.size(), 3u);
+  EXPECT_EQ(piece.sight_lines.ending.size(), 2u);
+  EXPECT_TRUE(kept.sight_lines.through.empty() && piece.sight_lines.through.empty());  // the door's lines go with neither
+  EXPECT_EQ(kept.measurements.size(), 3u);
+  EXPECT_EQ(piece.measurements.size(), 3u);
+  // A re-fit of one piece alone stays with it: the door keeps them further apart than the tracker joins.
+  tracker.update(4, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0.1}, {2, 1.2}, 30)});
+  ASSERT_EQ(tracker.walls().size(), 2u);
+  EXPECT_EQ(tracker.walls()[1].measurements.size(), 4u);
+}
+
 TEST(WallTracker, AWallMovesRigidlyAndStaysVertical) {
   TrackedWall wall;
   wall.plane = {M_PI / 2, 0.0};  // y = 0, facing +y

@@ -60,6 +60,12 @@ TEST(WallsJson, EachWallNamesItsBestSupportedKeyframeAndItsStamp) {
   EXPECT_EQ(json["walls"][0]["reference_keyframe"], 5);
   EXPECT_DOUBLE_EQ(json["walls"][0]["reference_stamp_s"].get<double>(), 101.5);
   EXPECT_FALSE(wallsJson(tracker.walls())["walls"][0].contains("reference_stamp_s"));
+  EXPECT_FALSE(json["walls"][0].contains("stretches"));  // never judged across keyframes
+  tracker.judge([](TrackedWall& wall) {
+    wall.stretches = "ss.o";
+    return false;
+  });
+  EXPECT_EQ(wallsJson(tracker.walls())["walls"][0]["stretches"], "ss.o");
 }
 
 TEST(WallsJson, AMatchedWallCarriesItsPlanFace) {

@@ -218,7 +218,8 @@ TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
       "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04, max_closed_gap_m: 1.2}\ntrack: {confirm_fits: 4}\n"
-      "occlusion: {min_through_gap: 3, gap_window_keyframes: 4}\ncrossing: {enabled: false}\n"
+      "occlusion: {min_through_gap: 3, gap_window_keyframes: 4, split_at_doors: false, door_min_m: 0.9,\n"
+      "  door_min_open: 3, door_min_piece_m: 1.5}\ncrossing: {enabled: false}\n"
       "local_radius_m: 6\n",
       "w.yaml");
   const WallDetectorParams p = WallDetectorParams::fromConfig(config.root());
@@ -227,6 +228,10 @@ TEST(WallDetector, ConfigReadsEveryPart) {
   EXPECT_DOUBLE_EQ(p.fit.max_closed_gap_m, 1.2);
   EXPECT_EQ(p.occlusion.min_through_gap, 3);
   EXPECT_EQ(p.occlusion.gap_window_keyframes, 4);
+  EXPECT_FALSE(p.occlusion.split_at_doors);
+  EXPECT_DOUBLE_EQ(p.occlusion.door_min_m, 0.9);
+  EXPECT_EQ(p.occlusion.door_min_open, 3);
+  EXPECT_DOUBLE_EQ(p.occlusion.door_min_piece_m, 1.5);
   EXPECT_FALSE(p.crossing.enabled);
   EXPECT_EQ(p.track.confirm_fits, 4);
   EXPECT_DOUBLE_EQ(p.local_radius_m, 6.0);

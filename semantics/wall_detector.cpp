@@ -44,7 +44,7 @@ bool WallDetector::isOpenSpace(TrackedWall& wall, const std::vector<SightLine>& 
   }
   wall.sight_lines.add(tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
   wall.stretches = stretchesOf(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
-  return isSeenThroughOverKeyframes(wall.plane, wall.p0, wall.p1, wall.sight_lines, params_.occlusion);
+  return isSeenThroughOverKeyframes(wall.sight_lines, wall.stretches, params_.occlusion);
 }
 
 bool WallDetector::crossesAStrongerWall(TrackedWall& wall) const {

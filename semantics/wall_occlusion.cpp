@@ -115,11 +115,15 @@ std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, 
 
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                 const SightLineTally& tally, const WallOcclusionParams& params) {
+  return isSeenThroughOverKeyframes(tally, stretchesOf(plane, p0, p1, tally, params), params);
+}
+
+bool isSeenThroughOverKeyframes(const SightLineTally& tally, const std::string& stretches,
+                                const WallOcclusionParams& params) {
   if (!params.enabled || !params.across_keyframes) return false;
   if (tally.through.size() < static_cast<std::size_t>(params.min_through_tracked)) return false;
   const double lines = static_cast<double>(tally.through.size() + tally.ending.size());
   if (static_cast<double>(tally.through.size()) > params.max_through_fraction * lines) return true;
-  const std::string stretches = stretchesOf(plane, p0, p1, tally, params);
   const auto open = static_cast<double>(std::count(stretches.begin(), stretches.end(), 'o'));
   const auto solid = static_cast<double>(std::count(stretches.begin(), stretches.end(), 's'));
   return open * params.bin_m >= params.min_open_m && open > params.max_open_fraction * (open + solid);

@@ -84,6 +84,9 @@ std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, 
 // True when a tracked wall's tally over keyframes says it is open space along most of the segment p0-p1.
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                 const SightLineTally& tally, const WallOcclusionParams& params);
+// The same from the segment's stretches (stretchesOf), when the caller has them already.
+bool isSeenThroughOverKeyframes(const SightLineTally& tally, const std::string& stretches,
+                                const WallOcclusionParams& params);
 
 // Sight lines that pass through the stretch from-to of the plane (between z_min and z_max) to a point
 // behind it: in a gap of a fit's points, a door or open space rather than a stretch of wall with few points.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
 #include "core/median.hpp"
@@ -69,6 +70,10 @@ CrossCameraSeedingParams CrossCameraSeedingParams::fromConfig(const ConfigNode& 
   p.min_ncc_margin = node.getInRange<double>("min_ncc_margin", p.min_ncc_margin, 0.0, 2.0);
   p.peak_separation_px = node.getInRange<double>("peak_separation_px", p.peak_separation_px, 0.0, 100.0);
   p.min_matches = node.getInRange<int>("min_matches", p.min_matches, 1, 100000);
+  p.band_corners = node.getInRange<int>("band_corners", p.band_corners, 0, 100000);
+  p.band_corner_quality = node.getInRange<double>("band_corner_quality", p.band_corner_quality, 1e-6, 1.0);
+  p.band_corner_min_distance_px = node.getInRange<double>("band_corner_min_distance_px", p.band_corner_min_distance_px, 0.0, 1000.0);
+  p.band_corner_min_ncc = node.getInRange<double>("band_corner_min_ncc", p.band_corner_min_ncc, -1.0, 1.0);
   p.seed_log_scale_sigma = node.getInRange<double>("seed_log_scale_sigma", p.seed_log_scale_sigma, 1e-3, 10.0);
   p.after_loss = node.get<bool>("after_loss", p.after_loss);
   return p;
@@ -150,8 +155,53 @@ CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat
   return result;
 }
 
+std::vector<cv::Mat> sharedBandMasks(const Rig& rig, const CrossCameraSeedingParams& params) {
+  std::vector<cv::Mat> masks(rig.cameras.size());
+  for (const auto& [self, other] : {std::pair{params.front_camera, params.back_camera}, std::pair{params.back_camera, params.front_camera}}) {
+    const RigCamera& camera = rig.camera(static_cast<std::size_t>(self));
+    const RigCamera& seen_by = rig.camera(static_cast<std::size_t>(other));
+    const SE3 T_other_self = seen_by.T_imu_cam.inverse() * camera.T_imu_cam;
+    const int width = camera.model->width(), height = camera.model->height();
+    // A patch about the corner must lie inside the camera's own mask (the matcher samples all of it).
+    cv::Mat own = camera.valid_mask.empty() ? cv::Mat(height, width, CV_8UC1, cv::Scalar(255)) : camera.valid_mask.clone();
+    const int margin = params.patch_radius_px + 1;
+    cv::rectangle(own, {0, 0}, {width - 1, height - 1}, cv::Scalar(0), margin);
+    cv::erode(own, own, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 2 * margin + 1}));
+    cv::Mat band(height, width, CV_8UC1, cv::Scalar(0));
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) {
+        Eigen::Vector3d ray;
+        Eigen::Vector2d uv;
+        if (own.at<unsigned char>(v, u) == 0 || !camera.model->unproject(Eigen::Vector2d(u, v), &ray)) continue;
+        if (projectIntoCamera(seen_by, T_other_self, params.max_depth_m * ray.normalized(), &uv)) band.at<unsigned char>(v, u) = 255;
+      }
+    }
+    masks[static_cast<std::size_t>(self)] = band;
+  }
+  return masks;
+}
+
+CameraFeatures bandCorners(const Rig& rig, int camera, const cv::Mat& image, const cv::Mat& band_mask,
+                           const CrossCameraSeedingParams& params) {
+  CameraFeatures corners;
+  corners.camera = camera;
+  if (params.band_corners == 0 || band_mask.empty() || cv::countNonZero(band_mask) == 0) return corners;
+  std::vector<cv::Point2f> found;
+  cv::goodFeaturesToTrack(image, found, params.band_corners, params.band_corner_quality, params.band_corner_min_distance_px,
+                          band_mask, 3);
+  const CameraModel& model = *rig.camera(static_cast<std::size_t>(camera)).model;
+  for (const cv::Point2f& p : found) {
+    Eigen::Vector3d ray;
+    if (!model.unproject(Eigen::Vector2d(p.x, p.y), &ray)) continue;
+    corners.keypoints.emplace_back(p, 1.0f);
+    corners.bearings.push_back(ray.normalized());
+  }
+  return corners;
+}
+
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
-                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params) {
+                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params,
+                                    const std::vector<cv::Mat>& band_masks) {
   const std::size_t front = static_cast<std::size_t>(params.front_camera);
   const std::size_t back = static_cast<std::size_t>(params.back_camera);
   const std::size_t needed = std::max(front, back);
@@ -170,8 +220,23 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
   // Both ways: the band's features of either camera are searched in the other.
   const CrossCameraMatches from_front = matchAcrossCameras(frame.cameras[front], images[front], images[back], rig, params);
   const CrossCameraMatches from_back = matchAcrossCameras(frame.cameras[back], images[back], images[front], rig, params);
+  // Too few: the corners of the band itself, for their ranges only.
+  std::vector<CrossCameraMatches> from_corners;
+  const std::size_t feature_matches = from_front.matches.size() + from_back.matches.size();
+  if (params.band_corners > 0 && feature_matches < static_cast<std::size_t>(params.min_matches)) {
+    const std::vector<cv::Mat> masks = band_masks.empty() ? sharedBandMasks(rig, params) : band_masks;
+    CrossCameraSeedingParams corner_params = params;
+    corner_params.min_ncc = params.band_corner_min_ncc;
+    for (const auto& [self, other] : {std::pair{front, back}, std::pair{back, front}}) {
+      const CameraFeatures corners = bandCorners(rig, static_cast<int>(self), images[self], masks.at(self), params);
+      from_corners.push_back(matchAcrossCameras(corners, images[self], images[other], rig, corner_params));
+      result.corner_matches += from_corners.back().matches.size();
+    }
+  }
   std::vector<double> ranges;
-  for (const CrossCameraMatches* found : {&from_front, &from_back}) {
+  std::vector<const CrossCameraMatches*> all{&from_front, &from_back};
+  for (const CrossCameraMatches& found : from_corners) all.push_back(&found);
+  for (const CrossCameraMatches* found : all) {
     for (const CrossCameraMatch& m : found->matches) ranges.push_back(m.range_m);
     result.band_features += found->band_features;
   }
@@ -179,9 +244,16 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
   if (ranges.size() < static_cast<std::size_t>(params.min_matches)) {
     result.failure = std::to_string(ranges.size()) + " cross-camera matches of " + std::to_string(result.band_features) +
                      " features in the shared band";
+    if (!ranges.empty()) result.failure += " (median range " + std::to_string(upperMedian(ranges)) + " m)";
     return result;
   }
   result.median_range_m = upperMedian(std::move(ranges));
+  std::size_t features = 0;
+  for (const CameraFeatures& camera : frame.cameras) features += camera.size();
+  if (features < static_cast<std::size_t>(params.min_matches)) {  // the band's corners are no map to track
+    result.failure = "only " + std::to_string(features) + " features to place";
+    return result;
+  }
 
   KeyFrame keyframe;
   keyframe.t = frame.t;

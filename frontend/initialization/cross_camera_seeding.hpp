@@ -12,7 +12,11 @@
 //
 // Descriptors are not used for the match: in the band a feature is near one lens's edge, where its
 // ORB patch runs into the black beyond the mask, and the other camera rarely detects the same corner
-// in so thin a ring (on the demo rig, 0 of ~100 band features matched by descriptor).
+// in so thin a ring (on the demo rig, 0 of ~100 band features matched by descriptor). On a thin band
+// (the Hilti rigs': 10-15 px) the frame's ORB extractor finds no feature at all, its patch and border
+// being wider than the band; so when the features give too few matches, corners are detected in the
+// band itself (Shi-Tomasi, 3 x 3 blocks), searched the same way, and their ranges join the median.
+// They have no descriptor, so they are not map points.
 //
 // The band is narrow (a few degrees on the Hilti rigs' masks, 20 degrees of the demo rig's images,
 // cut by the image borders) and its depths come from a baseline of centimetres, so the seeded scale is
@@ -44,6 +48,15 @@ struct CrossCameraSeedingParams {
   double min_ncc_margin = 0.1;
   double peak_separation_px = 2.0;
   int min_matches = 10;            // fewer: the pair strategies carry on
+  // Corners detected in the band of each camera when its ORB features give fewer than min_matches
+  // (0: ORB features only).
+  int band_corners = 100;
+  double band_corner_quality = 0.01;       // of the band's strongest corner (goodFeaturesToTrack)
+  double band_corner_min_distance_px = 3.0;
+  // Ours: on the Hilti rig's thin band, where both lenses image at their edge, true matches score
+  // lower: of its corners a peak of 0.9 kept 1-6 a frame, 0.75 8-20, and the ranges kept their spread
+  // (quartiles 1.50 / 1.73 / 2.16 m at 0.7-0.9 alike); the margin keeps a match unique.
+  double band_corner_min_ncc = 0.75;
   // Log-scale standard deviation the seed's scale gets in the inertial initialization (ours: the
   // median range from a 4 cm baseline was 10-30 % off in the simulator; see docs/frontend.md).
   double seed_log_scale_sigma = 0.3;
@@ -54,7 +67,8 @@ struct CrossCameraSeedingParams {
   bool after_loss = false;
 
   // Keys: front_camera, back_camera, min_depth_m, max_depth_m, depth_hypotheses, patch_radius_px,
-  // min_patch_stddev, min_ncc, min_ncc_margin, peak_separation_px, min_matches, seed_log_scale_sigma,
+  // min_patch_stddev, min_ncc, min_ncc_margin, peak_separation_px, min_matches, band_corners,
+  // band_corner_quality, band_corner_min_distance_px, band_corner_min_ncc, seed_log_scale_sigma,
   // after_loss; all optional.
   static CrossCameraSeedingParams fromConfig(const ConfigNode& node);
 };
@@ -76,21 +90,33 @@ struct CrossCameraMatches {
 CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat& front_image, const cv::Mat& back_image,
                                       const Rig& rig, const CrossCameraSeedingParams& params);
 
+// Per rig camera: the pixels whose ray the other seeding camera sees too (at max_depth_m), with a whole
+// patch about them in the camera's own mask; empty for the cameras that do not seed. The rig's
+// geometry alone: computed once, from every pixel.
+std::vector<cv::Mat> sharedBandMasks(const Rig& rig, const CrossCameraSeedingParams& params);
+// Up to band_corners corners of `image` inside `band_mask`, as features of camera `camera` to search
+// in the other camera: keypoints and bearings, no descriptors.
+CameraFeatures bandCorners(const Rig& rig, int camera, const cv::Mat& image, const cv::Mat& band_mask,
+                           const CrossCameraSeedingParams& params);
+
 struct SeededMapResult {
   bool success = false;
   std::string failure;
   KeyFrameId keyframe = 0;
-  std::size_t matches = 0;
-  std::size_t band_features = 0;
+  std::size_t matches = 0;         // of ORB features and band corners
+  std::size_t corner_matches = 0;  // of band corners
+  std::size_t band_features = 0;   // ORB features and corners in the band
   std::size_t points = 0;
   double median_range_m = 0.0;
   std::vector<MapPointId> unmeasured;  // the points placed at the median range
 };
 
 // One keyframe at `T_world_imu` holding the matched points at their range and every other feature at
-// the median range. `images`: the frame's grey images, index = rig camera. On failure (fewer than
-// min_matches) the map is left unchanged.
+// the median range. `images`: the frame's grey images, index = rig camera. `band_masks`: those of
+// sharedBandMasks, kept by a caller that seeds more than once (computed here when empty). On failure
+// (fewer than min_matches) the map is left unchanged.
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
-                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params);
+                                    const SE3& T_world_imu, const CrossCameraSeedingParams& params,
+                                    const std::vector<cv::Mat>& band_masks = {});
 
 }  // namespace mvp

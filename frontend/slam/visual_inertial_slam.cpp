@@ -259,17 +259,20 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
   SeededMapResult result;
   {
     const std::unique_lock lock(map.mutex());
-    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding);
+    if (seed_band_masks_.empty()) seed_band_masks_ = sharedBandMasks(rig_, params_.seeding);
+    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding, seed_band_masks_);
   }
   // The most seen over the attempts: how far from seeding a rig whose band is too thin came.
   counters_.seed_band_features = std::max(counters_.seed_band_features, result.band_features);
   counters_.seed_matches = std::max(counters_.seed_matches, result.matches);
+  counters_.seed_corner_matches = std::max(counters_.seed_corner_matches, result.corner_matches);
   if (!result.success) {
     spdlog::trace("no seeding at t={:.2f} s: {}", frame.t, result.failure);
     return false;
   }
-  spdlog::debug("map seeded at t={:.2f} s: {} cross-camera matches of {} band features, median range {:.2f} m, {} points",
-                frame.t, result.matches, result.band_features, result.median_range_m, result.points);
+  spdlog::debug("map seeded at t={:.2f} s: {} cross-camera matches ({} of band corners) of {} band features, median range "
+                "{:.2f} m, {} points",
+                frame.t, result.matches, result.corner_matches, result.band_features, result.median_range_m, result.points);
   if (counters_.initializer.empty()) counters_.initializer = "cross_camera_seed";
   ++counters_.seeded_maps;
   counters_.seed_median_range_m = result.median_range_m;
@@ -1099,6 +1102,7 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"seeding_attempts", counters_.seeding_attempts},
           {"seeded_maps", counters_.seeded_maps},
           {"seed_matches", counters_.seed_matches},
+          {"seed_corner_matches", counters_.seed_corner_matches},
           {"seed_band_features", counters_.seed_band_features},
           {"seed_median_range_m", counters_.seed_median_range_m},
           {"seed_scale_correction", counters_.seed_scale_correction},

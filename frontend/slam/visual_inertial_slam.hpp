@@ -334,6 +334,8 @@ class VisualInertialSlam {
   // The seed's points at the median range, until dropped: left out of the map views, their depths are
   // guesses the wall and plan modules must not fit (guarded by the map's lock).
   std::unordered_set<MapPointId> seed_unmeasured_;
+  // Where the seeding cameras' views overlap (sharedBandMasks), from the first attempt on.
+  std::vector<cv::Mat> seed_band_masks_;
 
   // Loop closing: the detector (and its database) is local mapping's; the pending correction passes to
   // tracking's thread under loop_mutex_, which guards the loop edges and the earlier maps too.
@@ -379,7 +381,7 @@ class VisualInertialSlam {
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
     std::string initializer;  // the strategy that built the first map
-    std::size_t seeding_attempts = 0, seeded_maps = 0, seed_matches = 0, seed_band_features = 0;
+    std::size_t seeding_attempts = 0, seeded_maps = 0, seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
     std::size_t seed_points_dropped = 0;
     double seed_median_range_m = 0.0, seed_scale_correction = 0.0;
   } counters_;

@@ -59,8 +59,9 @@ cv::Mat render(const RigCamera& camera, bool textured) {
   return image;
 }
 
-// Features of camera `c` on a 6 px grid over the band the other camera sees.
-CameraFeatures bandFeatures(const Rig& rig, int c) {
+// Features of camera `c` on a 6 px grid over the band the other camera sees (or, `in_band` false, over
+// the rest of its image).
+CameraFeatures bandFeatures(const Rig& rig, int c, bool in_band = true) {
   const RigCamera& camera = rig.cameras[static_cast<std::size_t>(c)];
   const RigCamera& other = rig.cameras[static_cast<std::size_t>(1 - c)];
   const SE3 T_other_camera = other.T_imu_cam.inverse() * camera.T_imu_cam;
@@ -71,7 +72,7 @@ CameraFeatures bandFeatures(const Rig& rig, int c) {
       Eigen::Vector3d bearing;
       Eigen::Vector2d uv;
       if (!camera.model->unproject(Eigen::Vector2d(u, v), &bearing)) continue;
-      if (!other.model->project(T_other_camera * (50.0 * bearing.normalized()), &uv)) continue;
+      if (other.model->project(T_other_camera * (50.0 * bearing.normalized()), &uv) != in_band) continue;
       features.keypoints.emplace_back(static_cast<float>(u), static_cast<float>(v), 7.0f);
       features.bearings.push_back(bearing.normalized());
     }
@@ -125,12 +126,71 @@ TEST(CrossCameraSeeding, SeedsOneKeyFrameWithEveryFeatureAndTheMeasuredRanges) {
   EXPECT_EQ(map.keyFrames().size(), 1u);
   EXPECT_EQ(result.points, scene.frame.cameras[0].size() + scene.frame.cameras[1].size());
   EXPECT_EQ(map.mapPoints().size(), result.points);
+  EXPECT_EQ(result.corner_matches, 0u);  // the features gave enough: no corners searched
   EXPECT_EQ(result.points - result.unmeasured.size(), result.matches);
   EXPECT_NEAR(result.median_range_m, kSphereRadius, 0.1 * kSphereRadius);
   // A point at the median range lies at that distance from its camera.
   const MapPoint& guessed = map.mapPoint(result.unmeasured.front());
   const RigCamera& camera = scene.rig.cameras[static_cast<std::size_t>(guessed.reference.camera)];
   EXPECT_NEAR((guessed.position - camera.T_imu_cam.translation()).norm(), result.median_range_m, 1e-9);
+}
+
+TEST(CrossCameraSeeding, TheBandMaskHoldsThePixelsBothCamerasSee) {
+  const Rig rig = test::backToBackRig();
+  const CrossCameraSeedingParams params;
+  const std::vector<cv::Mat> masks = sharedBandMasks(rig, params);
+  ASSERT_EQ(masks.size(), rig.cameras.size());
+  for (int c = 0; c < 2; ++c) {
+    const RigCamera& camera = rig.cameras[static_cast<std::size_t>(c)];
+    const RigCamera& other = rig.cameras[static_cast<std::size_t>(1 - c)];
+    const SE3 T_other_camera = other.T_imu_cam.inverse() * camera.T_imu_cam;
+    const cv::Mat& mask = masks[static_cast<std::size_t>(c)];
+    ASSERT_EQ(mask.rows, camera.model->height());
+    std::size_t inside = 0, outside = 0;
+    for (int v = 0; v < mask.rows; v += 3) {
+      for (int u = 0; u < mask.cols; u += 3) {
+        Eigen::Vector3d ray;
+        Eigen::Vector2d uv;
+        const bool both = camera.model->unproject(Eigen::Vector2d(u, v), &ray) &&
+                          other.model->project(T_other_camera * (params.max_depth_m * ray.normalized()), &uv);
+        if (mask.at<unsigned char>(v, u) != 0) {
+          EXPECT_TRUE(both) << u << ", " << v;
+          ++inside;
+        } else if (both) {
+          ++outside;  // within a patch of the image border
+        }
+      }
+    }
+    EXPECT_GT(inside, 100u);
+    EXPECT_LT(outside, inside);
+  }
+}
+
+TEST(CrossCameraSeeding, TheBandsOwnCornersSeedWhereTheFrameHasNoFeatureInIt) {
+  Scene scene(true);
+  std::size_t features = 0;
+  for (int c = 0; c < 2; ++c) {  // ORB finds nothing in a thin band
+    scene.frame.cameras[static_cast<std::size_t>(c)] = bandFeatures(scene.rig, c, false);
+    features += scene.frame.cameras[static_cast<std::size_t>(c)].size();
+  }
+  Map map(0);
+  const SeededMapResult result = seedMapFromOneFrame(map, scene.frame, scene.images, scene.rig, SE3(), CrossCameraSeedingParams{});
+  ASSERT_TRUE(result.success) << result.failure;
+  EXPECT_EQ(result.matches, result.corner_matches);
+  EXPECT_GE(result.matches, 10u);
+  EXPECT_NEAR(result.median_range_m, kSphereRadius, 0.1 * kSphereRadius);
+  EXPECT_EQ(result.points, features);
+  EXPECT_EQ(result.unmeasured.size(), features);  // all at the corners' median range
+
+  RigFrame featureless = scene.frame;
+  for (CameraFeatures& f : featureless.cameras) f = CameraFeatures{};
+  EXPECT_FALSE(seedMapFromOneFrame(map, featureless, scene.images, scene.rig, SE3(), CrossCameraSeedingParams{}).success);
+
+  CrossCameraSeedingParams orb_only;
+  orb_only.band_corners = 0;
+  Map untouched(0);
+  EXPECT_FALSE(seedMapFromOneFrame(untouched, scene.frame, scene.images, scene.rig, SE3(), orb_only).success);
+  EXPECT_TRUE(untouched.keyFrames().empty());
 }
 
 TEST(CrossCameraSeeding, AFlatSceneSeedsNothingAndLeavesTheMapAlone) {
@@ -145,8 +205,12 @@ TEST(CrossCameraSeeding, AFlatSceneSeedsNothingAndLeavesTheMapAlone) {
 
 TEST(CrossCameraSeeding, ConfigAndBadInput) {
   const CrossCameraSeedingParams p = CrossCameraSeedingParams::fromConfig(
-      Config::fromString("{min_depth_m: 0.5, depth_hypotheses: 32, after_loss: true}", "t.yaml").root());
+      Config::fromString("{min_depth_m: 0.5, depth_hypotheses: 32, after_loss: true, band_corners: 40, "
+                         "band_corner_min_ncc: 0.8}",
+                         "t.yaml").root());
   EXPECT_DOUBLE_EQ(p.min_depth_m, 0.5);
+  EXPECT_EQ(p.band_corners, 40);
+  EXPECT_DOUBLE_EQ(p.band_corner_min_ncc, 0.8);
   EXPECT_EQ(p.depth_hypotheses, 32);
   EXPECT_TRUE(p.after_loss);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{back_camera: 0}", "t.yaml").root()), Error);

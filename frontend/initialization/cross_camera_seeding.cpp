@@ -157,7 +157,8 @@ CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat
 
 std::vector<cv::Mat> sharedBandMasks(const Rig& rig, const CrossCameraSeedingParams& params) {
   std::vector<cv::Mat> masks(rig.cameras.size());
-  for (const auto& [self, other] : {std::pair{params.front_camera, params.back_camera}, std::pair{params.back_camera, params.front_camera}}) {
+  for (const auto& [self, other] :
+       {std::pair{params.front_camera, params.back_camera}, std::pair{params.back_camera, params.front_camera}}) {
     const RigCamera& camera = rig.camera(static_cast<std::size_t>(self));
     const RigCamera& seen_by = rig.camera(static_cast<std::size_t>(other));
     const SE3 T_other_self = seen_by.T_imu_cam.inverse() * camera.T_imu_cam;
@@ -201,7 +202,7 @@ CameraFeatures bandCorners(const Rig& rig, int camera, const cv::Mat& image, con
 
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
                                     const SE3& T_world_imu, const CrossCameraSeedingParams& params,
-                                    const std::vector<cv::Mat>& band_masks) {
+                                    std::vector<cv::Mat>* band_masks) {
   const std::size_t front = static_cast<std::size_t>(params.front_camera);
   const std::size_t back = static_cast<std::size_t>(params.back_camera);
   const std::size_t needed = std::max(front, back);
@@ -217,6 +218,12 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
     result.failure = "the patch search needs 8-bit grey images";
     return result;
   }
+  std::size_t features = 0;
+  for (const CameraFeatures& camera : frame.cameras) features += camera.size();
+  if (features < static_cast<std::size_t>(params.min_matches)) {  // the band's corners are no map to track
+    result.failure = "only " + std::to_string(features) + " features to place";
+    return result;
+  }
   // Both ways: the band's features of either camera are searched in the other.
   const CrossCameraMatches from_front = matchAcrossCameras(frame.cameras[front], images[front], images[back], rig, params);
   const CrossCameraMatches from_back = matchAcrossCameras(frame.cameras[back], images[back], images[front], rig, params);
@@ -224,7 +231,9 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
   std::vector<CrossCameraMatches> from_corners;
   const std::size_t feature_matches = from_front.matches.size() + from_back.matches.size();
   if (params.band_corners > 0 && feature_matches < static_cast<std::size_t>(params.min_matches)) {
-    const std::vector<cv::Mat> masks = band_masks.empty() ? sharedBandMasks(rig, params) : band_masks;
+    std::vector<cv::Mat> own_masks;
+    std::vector<cv::Mat>& masks = band_masks ? *band_masks : own_masks;
+    if (masks.empty()) masks = sharedBandMasks(rig, params);
     CrossCameraSeedingParams corner_params = params;
     corner_params.min_ncc = params.band_corner_min_ncc;
     for (const auto& [self, other] : {std::pair{front, back}, std::pair{back, front}}) {
@@ -248,12 +257,6 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
     return result;
   }
   result.median_range_m = upperMedian(std::move(ranges));
-  std::size_t features = 0;
-  for (const CameraFeatures& camera : frame.cameras) features += camera.size();
-  if (features < static_cast<std::size_t>(params.min_matches)) {  // the band's corners are no map to track
-    result.failure = "only " + std::to_string(features) + " features to place";
-    return result;
-  }
 
   KeyFrame keyframe;
   keyframe.t = frame.t;

@@ -112,11 +112,12 @@ struct SeededMapResult {
 };
 
 // One keyframe at `T_world_imu` holding the matched points at their range and every other feature at
-// the median range. `images`: the frame's grey images, index = rig camera. `band_masks`: those of
-// sharedBandMasks, kept by a caller that seeds more than once (computed here when empty). On failure
-// (fewer than min_matches) the map is left unchanged.
+// the median range. `images`: the frame's grey images, index = rig camera. `band_masks`: a cache of
+// sharedBandMasks for a caller that seeds more than once, filled the first time the band's corners
+// are searched (null: computed each time they are). On failure (fewer than min_matches, or fewer
+// features than that to place) the map is left unchanged.
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
                                     const SE3& T_world_imu, const CrossCameraSeedingParams& params,
-                                    const std::vector<cv::Mat>& band_masks = {});
+                                    std::vector<cv::Mat>* band_masks = nullptr);
 
 }  // namespace mvp

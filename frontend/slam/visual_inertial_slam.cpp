@@ -259,8 +259,7 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
   SeededMapResult result;
   {
     const std::unique_lock lock(map.mutex());
-    if (seed_band_masks_.empty()) seed_band_masks_ = sharedBandMasks(rig_, params_.seeding);
-    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding, seed_band_masks_);
+    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding, &seed_band_masks_);
   }
   // The most seen over the attempts: how far from seeding a rig whose band is too thin came.
   counters_.seed_band_features = std::max(counters_.seed_band_features, result.band_features);

@@ -334,7 +334,7 @@ class VisualInertialSlam {
   // The seed's points at the median range, until dropped: left out of the map views, their depths are
   // guesses the wall and plan modules must not fit (guarded by the map's lock).
   std::unordered_set<MapPointId> seed_unmeasured_;
-  // Where the seeding cameras' views overlap (sharedBandMasks), from the first attempt on.
+  // Where the seeding cameras' views overlap (sharedBandMasks), from the first search of band corners on.
   std::vector<cv::Mat> seed_band_masks_;
 
   // Loop closing: the detector (and its database) is local mapping's; the pending correction passes to

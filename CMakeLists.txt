@@ -59,6 +59,7 @@ mvp_add_library(semantics DEPENDS mvp_core)
 mvp_add_library(floorplan DEPENDS mvp_core PkgConfig::DXFLIB ${GeographicLib_LIBRARIES})
 mvp_add_library(sim     DEPENDS mvp_core mvp_floorplan embree)
 mvp_add_library(eval    DEPENDS mvp_core)
+mvp_add_shared_library()
 
 add_subdirectory(tools)
 

@@ -1,6 +1,8 @@
 #include "eval/report_json.hpp"
 
+#include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/geometry/pose4dof.hpp"
 #include "eval/hilti_score.hpp"
@@ -28,6 +30,34 @@ std::size_t countStatus(const WallEvaluation& evaluation, DetectionStatus status
   std::size_t count = 0;
   for (const DetectionOutcome& outcome : evaluation.detections) count += outcome.detection == status ? 1 : 0;
   return count;
+}
+
+json optionalJson(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
+
+// Per detection its offsets (null where not measured), and the true positives' and the matched walls'
+// absolute angles and offsets summarized: how well walls are measured, apart from whether they are found.
+void addOffsets(const WallEvaluation& e, json* detection) {
+  json offsets = json::array();
+  std::vector<double> tp_angles, tp_offsets, plan_angles, plan_offsets;
+  for (const DetectionOutcome& outcome : e.detections) {
+    offsets.push_back({{"angle_deg", optionalJson(outcome.angle_deg)},
+                       {"offset_m", optionalJson(outcome.offset_m)},
+                       {"plan_angle_deg", optionalJson(outcome.plan_angle_deg)},
+                       {"plan_offset_m", optionalJson(outcome.plan_offset_m)}});
+    if (outcome.detection == DetectionStatus::kTruePositive && outcome.offset_m) {
+      tp_angles.push_back(std::abs(*outcome.angle_deg));
+      tp_offsets.push_back(std::abs(*outcome.offset_m));
+    }
+    if (outcome.plan_offset_m) {
+      plan_angles.push_back(std::abs(*outcome.plan_angle_deg));
+      plan_offsets.push_back(std::abs(*outcome.plan_offset_m));
+    }
+  }
+  (*detection)["offsets"] = offsets;
+  (*detection)["tp_angle"] = statisticsJson(summarizeErrors(tp_angles), "deg");
+  (*detection)["tp_offset"] = statisticsJson(summarizeErrors(tp_offsets), "m");
+  (*detection)["matched_plan_angle"] = statisticsJson(summarizeErrors(plan_angles), "deg");
+  (*detection)["matched_plan_offset"] = statisticsJson(summarizeErrors(plan_offsets), "m");
 }
 
 const char* statusName(DetectionStatus status) {
@@ -91,6 +121,7 @@ json wallReportJson(const WallEvaluation& e) {
   json outcomes = json::array();  // per wall of walls.json, in file order
   for (const DetectionOutcome& outcome : e.detections) outcomes.push_back(statusName(outcome.detection));
   detection["outcomes"] = outcomes;
+  addOffsets(e, &detection);
   json missed = json::array();  // per FN wall: its faces (positions in walls_gt.json), length, unconfirmed walls on it
   for (const MissedWall& m : e.missed) {
     json faces = json::array();

@@ -132,6 +132,20 @@ MatchStatus judgeMatch(const Wall& detection, const std::vector<WallFace>& corre
   return MatchStatus::kWrong;
 }
 
+// The detection's angle and offset from its ground-truth face and from its matched plan face.
+void measureOffsets(const Wall& detection, const std::vector<Wall>& ground_truth, DetectionOutcome* outcome) {
+  const Segment2 d = segmentOf(detection.face);
+  if (outcome->ground_truth) {
+    const WallFace& face = ground_truth[*outcome->ground_truth].face;
+    outcome->angle_deg = signedLineAngleDeg(d, segmentOf(face));
+    outcome->offset_m = meanOffsetAlong(d, segmentOf(face), face.normal);
+  }
+  if (detection.state == "confirmed" && detection.plan_face && detection.plan_face->normal.squaredNorm() > 0.0) {
+    outcome->plan_angle_deg = signedLineAngleDeg(d, segmentOf(*detection.plan_face));
+    outcome->plan_offset_m = meanOffsetAlong(d, segmentOf(*detection.plan_face), detection.plan_face->normal);
+  }
+}
+
 }  // namespace
 
 double Counts::precision() const { return safeRatio(tp, tp + fp); }
@@ -253,6 +267,7 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
     if (outcome.match == MatchStatus::kWrong) ++result.matching.fp;
     if (outcome.match == MatchStatus::kMissed) ++result.matching.fn;
   }
+  for (std::size_t k = 0; k < detected.size(); ++k) measureOffsets(detected[k], ground_truth, &result.detections[k]);
   return result;
 }
 

@@ -60,6 +60,14 @@ struct DetectionOutcome {
   DetectionStatus detection = DetectionStatus::kTentative;
   MatchStatus match = MatchStatus::kNotJudged;
   std::optional<std::size_t> ground_truth;  // index of the ground-truth face it lies on (closest of its wall)
+  // How far off that face it lies: its line's signed angle from the face's, and its mean offset along
+  // the face's normal (positive in front of the face, the side it is seen from). Set with ground_truth.
+  std::optional<double> angle_deg;
+  std::optional<double> offset_m;
+  // The same against the plan face it was matched to (confirmed detections with a plan face): what the
+  // plan integration's correction acts on, as the as-built face and the fit are off it.
+  std::optional<double> plan_angle_deg;
+  std::optional<double> plan_offset_m;
 };
 
 // A reference wall no confirmed detection lies on, and what the run had of it.

@@ -40,6 +40,20 @@ double overlapLength(const Segment2& segment, const Segment2& line) {
   return std::max(0.0, high - low);
 }
 
+double signedLineAngleDeg(const Segment2& segment, const Segment2& line) {
+  const Eigen::Vector2d a = direction(line);
+  const Eigen::Vector2d b = direction(segment);
+  double angle = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)) * 180.0 / std::numbers::pi;
+  if (angle > 90.0) angle -= 180.0;
+  if (angle <= -90.0) angle += 180.0;
+  return angle;
+}
+
+double meanOffsetAlong(const Segment2& segment, const Segment2& line, const Eigen::Vector2d& normal) {
+  // Linear along the segment: the mean is the endpoints' mean.
+  return 0.5 * normal.dot(segment.p0 + segment.p1 - 2.0 * line.p0);
+}
+
 double distanceToSegment(const Eigen::Vector2d& p, const Segment2& segment) {
   const Eigen::Vector2d v = segment.p1 - segment.p0;
   const double length_squared = v.squaredNorm();

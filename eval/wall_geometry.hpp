@@ -19,6 +19,13 @@ double meanDistanceToLine(const Segment2& segment, const Segment2& line);
 // Length of `segment`'s projection onto `line` that falls within `line`'s extent, metres.
 double overlapLength(const Segment2& segment, const Segment2& line);
 
+// Signed angle from `line`'s line to `segment`'s, degrees in (-90, 90] (counter-clockwise positive).
+double signedLineAngleDeg(const Segment2& segment, const Segment2& line);
+
+// Mean, along `segment`, of its offset from the line through `line` along `normal` (unit): positive on
+// the side the normal points to.
+double meanOffsetAlong(const Segment2& segment, const Segment2& line, const Eigen::Vector2d& normal);
+
 // Horizontal distance of point p to the segment (to the nearest point of it, endpoints included).
 double distanceToSegment(const Eigen::Vector2d& p, const Segment2& segment);
 

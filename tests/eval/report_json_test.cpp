@@ -39,5 +39,25 @@ TEST(ReportJson, WallCountsAndRatios) {
   EXPECT_DOUBLE_EQ(report["wall_matching"]["recall"].get<double>(), 2.0 / 3.0);
 }
 
+TEST(ReportJson, WallOffsetsPerDetectionAndSummarized) {
+  WallEvaluation walls;
+  DetectionOutcome tp{DetectionStatus::kTruePositive, MatchStatus::kCorrect, 0, -2.0, -0.1, 1.0, 0.3};
+  DetectionOutcome second{DetectionStatus::kTruePositive, MatchStatus::kMissed, 1, 1.0, 0.2};
+  DetectionOutcome fp{DetectionStatus::kFalsePositive, MatchStatus::kWrong, std::nullopt};
+  fp.plan_angle_deg = 4.0;
+  fp.plan_offset_m = -0.5;
+  walls.detections = {tp, second, fp};
+  const nlohmann::json detection = wallReportJson(walls)["wall_detection"];
+  ASSERT_EQ(detection["offsets"].size(), 3u);
+  EXPECT_DOUBLE_EQ(detection["offsets"][0]["offset_m"].get<double>(), -0.1);
+  EXPECT_TRUE(detection["offsets"][1]["plan_offset_m"].is_null());
+  EXPECT_TRUE(detection["offsets"][2]["angle_deg"].is_null());
+  EXPECT_EQ(detection["tp_offset"]["count"], 2);
+  EXPECT_DOUBLE_EQ(detection["tp_offset"]["mean_m"].get<double>(), 0.15);  // of the absolute offsets
+  EXPECT_DOUBLE_EQ(detection["tp_angle"]["max_deg"].get<double>(), 2.0);
+  EXPECT_EQ(detection["matched_plan_offset"]["count"], 2);  // the FP's wrong match counts too
+  EXPECT_DOUBLE_EQ(detection["matched_plan_offset"]["max_m"].get<double>(), 0.5);
+}
+
 }  // namespace
 }  // namespace mvp::eval

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/eval/wall_test_support.hpp"
 
 namespace mvp::eval {
@@ -92,6 +94,30 @@ TEST(WallEvaluation, DetectionAndMatchingCounts) {
   EXPECT_EQ(e.matching.fn, 1u);
   EXPECT_NEAR(e.matching.precision(), 1.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(e.matching.recall(), 0.5);
+}
+
+TEST(WallEvaluation, OffsetsFromTheGroundTruthFaceAndTheMatchedPlanFace) {
+  const Scene s;
+  const WallFace a_planned = face({0, -0.05}, {10, -0.05}, {0, 1});  // A as planned: 5 cm behind its build
+  const std::vector<Wall> detected{
+      detectedWall(face({1, 0.1}, {9, 0.14}, {0, 1}), a_planned),       // on A, in front by 0.12 m, turned
+      detectedWall(face({0.2, 6}, {0.2, 14}, {1, 0}), std::nullopt),    // on B, unmatched
+      detectedWall(face({100, 100}, {105, 100}, {0, 1}), std::nullopt),  // nowhere
+      detectedWall(face({30, 0}, {40, 0}, {0, 1}), s.d, "tentative"),
+  };
+  const WallEvaluation e = evaluateWalls(s.ground_truth, detected, s.map, true);
+  ASSERT_TRUE(e.detections[0].offset_m && e.detections[0].angle_deg);
+  EXPECT_NEAR(*e.detections[0].offset_m, 0.12, 1e-12);
+  EXPECT_NEAR(*e.detections[0].angle_deg, std::atan2(0.04, 8.0) * 180.0 / M_PI, 1e-9);
+  ASSERT_TRUE(e.detections[0].plan_offset_m);
+  EXPECT_NEAR(*e.detections[0].plan_offset_m, 0.17, 1e-12);
+  // B's detection faces +x and lies 0.2 m in front of it; no plan face, so nothing against the plan.
+  ASSERT_TRUE(e.detections[1].offset_m);
+  EXPECT_NEAR(*e.detections[1].offset_m, 0.2, 1e-12);
+  EXPECT_FALSE(e.detections[1].plan_offset_m);
+  EXPECT_FALSE(e.detections[2].offset_m);  // on no wall
+  EXPECT_FALSE(e.detections[3].offset_m);  // tentative: not a detection
+  EXPECT_FALSE(e.detections[3].plan_offset_m);
 }
 
 TEST(WallEvaluation, TheBestFittingDetectionRepresentsTheWall) {

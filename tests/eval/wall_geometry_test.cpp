@@ -28,6 +28,21 @@ TEST(WallGeometry, OverlapIsClippedToTheWall) {
   EXPECT_NEAR(overlapLength({{-5, 0}, {15, 0}}, kWall), 10.0, 1e-12);
 }
 
+TEST(WallGeometry, SignedAngleIsOfTheLinesNotTheirDirections) {
+  EXPECT_NEAR(signedLineAngleDeg({{0, 0}, {1, 1}}, kWall), 45.0, 1e-9);
+  EXPECT_NEAR(signedLineAngleDeg({{1, 1}, {0, 0}}, kWall), 45.0, 1e-9);  // reversed: the same line
+  EXPECT_NEAR(signedLineAngleDeg({{0, 1}, {1, 0}}, kWall), -45.0, 1e-9);
+  EXPECT_NEAR(signedLineAngleDeg({{0, 0}, {0, 1}}, kWall), 90.0, 1e-9);
+  EXPECT_NEAR(signedLineAngleDeg({{0, 1}, {0, 0}}, kWall), 90.0, 1e-9);
+}
+
+TEST(WallGeometry, OffsetIsSignedByTheNormal) {
+  EXPECT_NEAR(meanOffsetAlong({{2, 0.2}, {4, 0.4}}, kWall, {0, 1}), 0.3, 1e-12);
+  EXPECT_NEAR(meanOffsetAlong({{2, 0.2}, {4, 0.4}}, kWall, {0, -1}), -0.3, 1e-12);
+  EXPECT_NEAR(meanOffsetAlong({{2, -0.2}, {4, 0.2}}, kWall, {0, 1}), 0.0, 1e-12);  // crossing
+  EXPECT_NEAR(meanOffsetAlong({{20, -0.1}, {30, -0.1}}, kWall, {0, 1}), -0.1, 1e-12);  // the line is infinite
+}
+
 TEST(WallGeometry, PointToSegmentDistance) {
   EXPECT_NEAR(distanceToSegment({5, 0.3}, kWall), 0.3, 1e-12);
   EXPECT_NEAR(distanceToSegment({13, 4}, kWall), 5.0, 1e-12);

@@ -11,9 +11,16 @@ modules:
   # short sequence were all right, yet the write-back left the plan-frame APE 2 cm worse than without
   # the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's write-back problem
   # (docs/walls.md).
+  # The cross-camera seeding's band corners are off here (the Hilti rig then starts by the gyro-aided
+  # two-view; the demo rig's seeding needs no corners): with them the four replay clips' plan-frame APE
+  # went from 0.094 to 0.218 m mean (deterministic, benchmarks/results/plan_replays_deterministic.md)
+  # while without the plan it stayed level (0.100 / 0.096 m); how the earlier start hurts the plan's
+  # matches is not understood yet (docs/plan-integration.md).
   - name: slam
     params:
-      slam: {map_view_radius_m: 0.0}
+      slam:
+        map_view_radius_m: 0.0
+        initializer: {seeding: {band_corners: 0}}
   - name: walls
     params:
       labels: {carry_over_fused: false, withholding: true}

@@ -52,6 +52,9 @@ include(cmake/mvp_library.cmake)
 # One library per top-level folder; dependencies point one way (see docs/architecture.md).
 mvp_add_library(core    DEPENDS Eigen3::Eigen Ceres::ceres ${OpenCV_LIBS} yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json
                         SQLite::SQLite3 PkgConfig::LIBZIP)
+# findProjectFile's last resort, for build folders outside the checkout; on this one file only, so the
+# checkout's path stays out of the other objects' compiler caches.
+set_property(SOURCE core/io/project_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS MVP_PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mvp_add_library(factors DEPENDS mvp_core)
 mvp_add_library(backend DEPENDS mvp_factors mvp_floorplan)
 mvp_add_library(frontend DEPENDS mvp_backend opengv)

@@ -14,6 +14,8 @@ std::string findProjectFile(const std::string& path) {
     const fs::path candidate = exe.parent_path().parent_path().parent_path() / path;
     if (fs::exists(candidate, ec)) return candidate.string();
   }
+  const fs::path in_source = fs::path(MVP_PROJECT_SOURCE_DIR) / path;
+  if (fs::exists(in_source, ec)) return in_source.string();
   return path;
 }
 

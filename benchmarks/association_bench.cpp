@@ -55,6 +55,10 @@ std::vector<Variant> variants() {
   v.params.competitor_distance_m = 0.0, v.params.competitor_distance_ratio = 0.0;
   out.push_back(v);
   v = out.front();
+  v.name = "all_faces", v.description = "faces looking into a cavity stay candidates (cavity_width_m 0)";
+  v.params.cavity_width_m = 0.0;
+  out.push_back(v);
+  v = out.front();
   v.name = "loose_ceilings", v.description = "class ceilings doubled";
   v.params.ceiling_exterior *= 2, v.params.ceiling_interior *= 2, v.params.ceiling_column *= 2;
   out.push_back(v);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/geometry/pose4dof.hpp"
+#include "floorplan/cavity_faces.hpp"
 
 namespace mvp {
 
@@ -18,8 +19,8 @@ std::string toString(AssociationOutcome outcome) {
   return "unknown";
 }
 
-WallAssociator::WallAssociator(AssociationParams params, std::vector<WallFace> faces)
-    : params_(params), faces_(std::move(faces)) {}
+WallAssociator::WallAssociator(AssociationParams params, const std::vector<WallFace>& faces)
+    : params_(params), faces_(withoutCavityFaces(faces, params.cavity_width_m)) {}
 
 double WallAssociator::gate(WallClass face_class, double travelled_length_m) const {
   const double cap = face_class == WallClass::Exterior   ? params_.cap_exterior_m

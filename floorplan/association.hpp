@@ -49,7 +49,8 @@ struct AssociationResult {
 
 class WallAssociator {
  public:
-  WallAssociator(AssociationParams params, std::vector<WallFace> faces);
+  // Keeps the faces a camera can see (withoutCavityFaces with params.cavity_width_m) as its candidates.
+  WallAssociator(AssociationParams params, const std::vector<WallFace>& faces);
 
   // Associates one wall given the travelled length l for its normal (DriftTracker::lengthSince).
   AssociationResult associate(const DetectedWall& wall, double travelled_length_m) const;

@@ -33,6 +33,8 @@ struct AssociationParams {
   // Travelled length reset: accepted exterior matches with |n_i . n_j| >= this.
   double parallel_dot = 0.9;
   double initial_length_m = 0.0;  // choice: l starts at 0 at the initial pose (itself a reference)
+  // choice: faces looking into a cavity narrower than this are no candidates (cavity_faces.hpp); 0 = all.
+  double cavity_width_m = 0.2;
 
   // Reads the keys present under `node` (all optional, each range-checked); unknown keys are left for
   // Config::rejectUnusedKeys to report.

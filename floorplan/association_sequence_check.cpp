@@ -178,8 +178,8 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const Seq
       }
       ++result.accepted;
       const std::size_t realized = site.walls[i].plan_face;
-      const WallFace& matched = faces[*match.face_index];
-      result.correct += (*match.face_index == realized || sameFace(faces[realized], matched));
+      const WallFace& matched = associator.faces()[*match.face_index];  // the associator's own list
+      result.correct += (matched.id == faces[realized].id || sameFace(faces[realized], matched));
       if (matched.wall_class == WallClass::Exterior) tracker.acceptExterior(matched.normal);
       if (o.correct_on_accept) {
         // The integration stage pulls the estimate onto the matched face along its normal only.

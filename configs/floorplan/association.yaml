@@ -21,3 +21,4 @@ competitor_distance_ratio: 2.0
 competitor_distance_m: 0.1
 competitor_angle_deg: 20.0
 initial_length_m: 0.0
+cavity_width_m: 0.2      # faces looking into a narrower gap are no candidates (cavity_faces.hpp)

@@ -71,6 +71,17 @@ const char* statusName(DetectionStatus status) {
   return "?";
 }
 
+const char* matchName(MatchStatus status) {
+  switch (status) {
+    case MatchStatus::kNotJudged: return "not_judged";
+    case MatchStatus::kCorrect: return "correct";
+    case MatchStatus::kWrong: return "wrong";
+    case MatchStatus::kMissed: return "missed";
+    case MatchStatus::kRightlyUnmatched: return "rightly_unmatched";
+  }
+  return "?";
+}
+
 }  // namespace
 
 json trajectoryReportJson(const TrajectoryEvaluation& e) {
@@ -121,6 +132,9 @@ json wallReportJson(const WallEvaluation& e) {
   json outcomes = json::array();  // per wall of walls.json, in file order
   for (const DetectionOutcome& outcome : e.detections) outcomes.push_back(statusName(outcome.detection));
   detection["outcomes"] = outcomes;
+  json matches = json::array();  // the same walls' plan-match verdicts
+  for (const DetectionOutcome& outcome : e.detections) matches.push_back(matchName(outcome.match));
+  detection["match_outcomes"] = matches;
   addOffsets(e, &detection);
   json missed = json::array();  // per FN wall: its faces (positions in walls_gt.json), length, unconfirmed walls on it
   for (const MissedWall& m : e.missed) {

@@ -118,10 +118,12 @@ nlohmann::json reportJson(const RunEvaluation& evaluation) {
   }
   if (evaluation.walls_per_face) report["wall_detection_per_face"] = wallReportJson(*evaluation.walls_per_face)["wall_detection"];
   if (evaluation.walls_at_keyframes) {
-    nlohmann::json at_keyframes = wallReportJson(*evaluation.walls_at_keyframes)["wall_detection"];
+    const nlohmann::json walls = wallReportJson(*evaluation.walls_at_keyframes);
+    nlohmann::json at_keyframes = walls["wall_detection"];
     at_keyframes["placed"] = evaluation.walls_placed;
     at_keyframes["not_placed"] = evaluation.walls_not_placed;
     report["wall_detection_at_keyframes"] = at_keyframes;
+    report["wall_matching_at_keyframes"] = walls["wall_matching"];
   }
   report["inputs"] = {{"reference", evaluation.inputs.reference},
                       {"estimate", evaluation.inputs.estimate},
@@ -158,7 +160,9 @@ std::string summaryLine(const RunEvaluation& evaluation) {
   }
   if (evaluation.walls_at_keyframes) {
     const Counts& c = evaluation.walls_at_keyframes->detection;
-    std::snprintf(text, sizeof(text), " | at their keyframes %.2f/%.2f/%.2f", c.precision(), c.recall(), c.f1());
+    const Counts& m = evaluation.walls_at_keyframes->matching;
+    std::snprintf(text, sizeof(text), " | at their keyframes %.2f/%.2f/%.2f, matching %.2f/%.2f/%.2f", c.precision(),
+                  c.recall(), c.f1(), m.precision(), m.recall(), m.f1());
     line += text;
   }
   return line;

@@ -57,6 +57,8 @@ TEST(ReportJson, WallOffsetsPerDetectionAndSummarized) {
   EXPECT_DOUBLE_EQ(detection["tp_angle"]["max_deg"].get<double>(), 2.0);
   EXPECT_EQ(detection["matched_plan_offset"]["count"], 2);  // the FP's wrong match counts too
   EXPECT_DOUBLE_EQ(detection["matched_plan_offset"]["max_m"].get<double>(), 0.5);
+  EXPECT_EQ(detection["outcomes"], nlohmann::json({"tp", "tp", "fp"}));
+  EXPECT_EQ(detection["match_outcomes"], nlohmann::json({"correct", "missed", "wrong"}));
 }
 
 }  // namespace

@@ -138,7 +138,12 @@ TEST(RunEvaluation, StampedWallsAreAlsoScoredAtTheirKeyframes) {
   EXPECT_EQ(report["wall_detection_at_keyframes"]["tp"], 1);
   EXPECT_EQ(report["wall_detection_at_keyframes"]["fp"], 0);
   EXPECT_EQ(report["wall_detection_at_keyframes"]["placed"], 1);
-  EXPECT_NE(summaryLine(e).find("at their keyframes 1.00/0.50"), std::string::npos) << summaryLine(e);
+  // Its match to a is wrong where the drift left it, right where its keyframe saw it.
+  EXPECT_EQ(report["wall_matching"]["fp"], 1);
+  EXPECT_EQ(report["wall_matching_at_keyframes"]["tp"], 1);
+  EXPECT_EQ(report["wall_matching_at_keyframes"]["fp"], 0);
+  EXPECT_NE(summaryLine(e).find("at their keyframes 1.00/0.50/0.67, matching 1.00/1.00"), std::string::npos)
+      << summaryLine(e);
 }
 
 TEST(RunEvaluation, ImuEstimateIsConvertedThroughTheDatasetRig) {

@@ -43,6 +43,7 @@
 #include "backend/plan_propagation.hpp"
 #include "core/error.hpp"
 #include "core/geometry/pose4dof.hpp"
+#include "core/median.hpp"
 #include "core/pipeline/messages.hpp"
 #include "core/pipeline/module.hpp"
 #include "core/pipeline/plan_correction_deltas.hpp"
@@ -95,7 +96,9 @@ class PlanIntegrationModule : public Module {
       spdlog::warn("plan_integration: no plan {} in the dataset: the run goes without the plan", path.string());
       return;
     }
-    associator_.emplace(association_, loadFloorPlan(path.string()).faces);
+    const std::vector<WallFace> faces = loadFloorPlan(path.string()).faces;
+    associator_.emplace(association_, faces);
+    cavity_faces_ = faces.size() - associator_->faces().size();
   }
 
   void process(const std::string& topic, const MessagePtr& message, Emitter& out) override {
@@ -113,6 +116,7 @@ class PlanIntegrationModule : public Module {
     for (const auto& [outcome, count] : outcomes_) outcomes[outcome] = count;
     return {{"plan", associator_ ? plan_file_ : std::string("missing")},
             {"plan_faces", associator_ ? associator_->faces().size() : 0},
+            {"cavity_faces", cavity_faces_},
             {"walls_before_anchor", walls_before_anchor_},
             {"walls_before_scale_settled", walls_before_scale_settled_},
             {"associations", outcomes},
@@ -122,7 +126,8 @@ class PlanIntegrationModule : public Module {
             {"max_correction_m", max_shift_m_},
             {"merge_seams", seams_.size()},
             {"propagate", propagate_},
-            {"time_s", time_s_}};
+            {"time_s", time_s_},
+            {"association_time_s", associationTimes()}};
   }
 
  private:
@@ -190,7 +195,10 @@ class PlanIntegrationModule : public Module {
         continue;
       }
       const WallFace& face = associator_->faces()[*result.face_index];
-      if (commit(wall, detected, face, result.gate_m, walls.t, out)) {
+      const auto started = Clock::now();
+      const bool committed = commit(wall, detected, face, result.gate_m, walls.t, out);
+      association_times_s_.push_back(secondsSince(started));
+      if (committed) {
         committed_.insert(wall.id);
         if (face.wall_class == WallClass::Exterior) drift_.acceptExterior(face.normal);
         emitMatch(wall.id, face, walls.t, out);
@@ -311,6 +319,14 @@ class PlanIntegrationModule : public Module {
     return true;
   }
 
+  // Steps 1 and 2 (and the guards) per accepted association, committed or not: the online cost.
+  nlohmann::json associationTimes() const {
+    if (association_times_s_.empty()) return {{"count", 0}, {"median", nullptr}, {"max", nullptr}};
+    return {{"count", association_times_s_.size()},
+            {"median", upperMedian(association_times_s_)},
+            {"max", *std::max_element(association_times_s_.begin(), association_times_s_.end())}};
+  }
+
   // A match moves its observers at most by what the association's gate allowed and turns them by at most
   // max_turn_deg: a bigger correction means the match is wrong (on floor_2-2025-05-05 a 0.43 m plan face
   // 3.6 deg off its wall turned the map and sent it 3 m off), and the paper's corrections are bounded.
@@ -361,6 +377,7 @@ class PlanIntegrationModule : public Module {
   std::array<double, 3> plan_tolerance_m_{0.02, 0.04, 0.04};
 
   std::optional<WallAssociator> associator_;
+  std::size_t cavity_faces_ = 0;  // plan faces looking into a cavity, no candidates
   std::optional<std::uint64_t> map_;
   std::optional<SE3> anchor_;  // T_plan_world of map_
   std::optional<SE3> anchor_pose_;  // the map's first keyframe (plan frame) at the first correction
@@ -378,6 +395,7 @@ class PlanIntegrationModule : public Module {
   std::size_t walls_before_anchor_ = 0, walls_before_scale_settled_ = 0, corrections_ = 0, keyframes_moved_ = 0;
   bool scale_settled_ = false;
   double max_shift_m_ = 0.0, time_s_ = 0.0;
+  std::vector<double> association_times_s_;
 };
 
 }  // namespace

@@ -156,6 +156,9 @@ TEST_F(PlanIntegrationModuleTest, ACommittedMatchMovesTheDriftedKeyframesOntoThe
   const nlohmann::json report = module->report();
   EXPECT_EQ(report["committed"], 1);
   EXPECT_EQ(report["associations"]["accepted"], 1);
+  EXPECT_EQ(report["association_time_s"]["count"], 1);
+  EXPECT_GT(report["association_time_s"]["max"].get<double>(), 0.0);
+  EXPECT_EQ(report["association_time_s"]["median"], report["association_time_s"]["max"]);
 
   // A committed wall is not associated again.
   module->process("walls", southWall(), out);

@@ -1,12 +1,15 @@
 # Floor-plan integration (issue 11's numbers): the full pipeline against the same pipeline without the
-# plan, on the three replays of real Hilti trajectories and the floor_UG1 tour, each clipped to its
-# first `clip_s` seconds. Needs ../shared/data to render them.
+# plan, on the three replays of real Hilti trajectories and the floor_EG, floor_4 and floor_UG1 tours,
+# each clipped to its first `clip_s` seconds. Needs ../shared/data to render them (a 120 s clip renders
+# in about 10 minutes on 2 cores).
 #   python3 scripts/plan_benchmark.py [--configs full,no_plan,no_propagation,...]
-description: floor-plan integration on the replays and the floor_UG1 tour
+description: floor-plan integration on the replays and the floor_EG, floor_4 and floor_UG1 tours
 scenarios:
   - floor_1-2025-05-05
   - floor_2-2025-05-05
   - floor_2-2025-10-28
+  - tour_floor_EG
+  - tour_floor_4
   - tour_floor_UG1
 clip_s: 120
 configs:

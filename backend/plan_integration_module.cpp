@@ -28,7 +28,11 @@
 // then hold the first keyframe only that firmly and spread a first correction on an axis from the start),
 // max_disagreement_m (nor one whose targets Step 2, holding the earlier corrections, leaves
 // farther than this across their wall), plan_tolerance_m {exterior, interior, column} (how far a face
-// may be built off its planned line: the sigma of Step 1's alignment edge across the wall).
+// may be built off its planned line: the sigma of Step 1's alignment edge across the wall),
+// heading_alignment {enabled, min_wall_length_m, sigma_deg} (with an uncertain initial yaw: until the
+// first correction the map is turned about its first keyframe by the yaw that brings the detected walls
+// onto the plan's directions, floorplan/heading_alignment.hpp, after which the start's yaw counts as known
+// to sigma_deg; the first correction carries that turn).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -50,6 +54,7 @@
 #include "floorplan/association.hpp"
 #include "floorplan/drift_tracker.hpp"
 #include "floorplan/floor_plan_loader.hpp"
+#include "floorplan/heading_alignment.hpp"
 
 namespace mvp {
 namespace {
@@ -71,7 +76,8 @@ class PlanIntegrationModule : public Module {
     propagation_ = PropagationParams::fromConfig(params.child("propagation", true));
     const ConfigNode initial = params.child("initial_pose_sigma", true);
     propagation_.initial_sigma_m = initial.getInRange<double>("xy_m", 0.0, 0.0, 100.0);
-    propagation_.initial_sigma_yaw_rad = initial.getInRange<double>("yaw_deg", 0.0, 0.0, 90.0) * M_PI / 180.0;
+    initial_sigma_yaw_rad_ = initial.getInRange<double>("yaw_deg", 0.0, 0.0, 90.0) * M_PI / 180.0;
+    propagation_.initial_sigma_yaw_rad = initial_sigma_yaw_rad_;
     propagate_ = params.get<bool>("propagate", true);
     min_observers_ = params.getInRange<int>("min_observers", 3, 1, 100000);
     max_turn_deg_ = params.getInRange<double>("max_turn_deg", 2.0, 0.0, 180.0);
@@ -83,6 +89,11 @@ class PlanIntegrationModule : public Module {
       value = tolerance.getInRange<double>(toString(wall_class), value, 1e-6, 10.0);
     }
     drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
+    const ConfigNode heading = params.child("heading_alignment", true);
+    heading_alignment_ = heading.get<bool>("enabled", true) && propagation_.initial_sigma_yaw_rad > 0.0;
+    heading_params_.max_offset_rad = 3.0 * propagation_.initial_sigma_yaw_rad;
+    heading_params_.min_wall_length_m = heading.getInRange<double>("min_wall_length_m", heading_params_.min_wall_length_m, 0.0, 1000.0);
+    heading_sigma_rad_ = heading.getInRange<double>("sigma_deg", 1.0, 0.01, 90.0) * M_PI / 180.0;
   }
 
   std::vector<PortSpec> inputs() const override { return {port<MapViewMessage>("map_view"), port<WallsMessage>("walls")}; }
@@ -125,6 +136,7 @@ class PlanIntegrationModule : public Module {
             {"keyframes_moved", keyframes_moved_},
             {"max_correction_m", max_shift_m_},
             {"merge_seams", seams_.size()},
+            {"initial_heading_deg", heading_deg_ ? nlohmann::json(*heading_deg_) : nlohmann::json()},
             {"propagate", propagate_},
             {"time_s", time_s_},
             {"association_time_s", associationTimes()}};
@@ -143,13 +155,19 @@ class PlanIntegrationModule : public Module {
       drift_ = DriftTracker(association_.parallel_dot, association_.initial_length_m);
       last_position_.reset();
       anchor_pose_.reset();
+      heading_ = SE3();
+      early_walls_.clear();
+      propagation_.initial_sigma_yaw_rad = initial_sigma_yaw_rad_;
       known_.clear();
       seams_.clear();
     }
     if (view.plan_corrections_received > sent_.size()) {
       throw Error(name(), "map_view", "the SLAM received more plan corrections than this module sent");
     }
-    if (sent_.empty()) anchor_ = view.T_plan_world;  // after the first correction the frame stays
+    if (sent_.empty()) {  // after the first correction the frame stays
+      view_anchor_ = view.T_plan_world;
+      anchor_ = view_anchor_ ? std::optional<SE3>(heading_ * *view_anchor_) : std::nullopt;
+    }
     scale_settled_ = view.scale_settled;
     poses_.clear();
     std::vector<std::uint64_t> ids;
@@ -184,6 +202,7 @@ class PlanIntegrationModule : public Module {
       walls_before_scale_settled_ += walls.walls.size();
       return;
     }
+    if (sent_.empty() && heading_alignment_) alignInitialHeading(walls);
     for (const ConfirmedWall& wall : walls.walls) {
       if (committed_.count(wall.id) || static_cast<int>(wall.measurements.size()) < min_observers_) continue;
       const DetectedWall detected = inPlanFrame(wall);
@@ -204,6 +223,34 @@ class PlanIntegrationModule : public Module {
         emitMatch(wall.id, face, walls.t, out);
       }
     }
+  }
+
+  // Before the first correction, with the initial yaw uncertain: the map turned about its first keyframe
+  // by the yaw the walls measured so far give against the plan's directions (re-estimated as walls come;
+  // a message brings the walls a keyframe refitted, so each wall's latest direction is kept; the last
+  // turn found stays until a new one is).
+  void alignInitialHeading(const WallsMessage& walls) {
+    for (const ConfirmedWall& wall : walls.walls) {
+      if (static_cast<int>(wall.measurements.size()) < min_observers_) continue;
+      const Eigen::Vector2d normal = (view_anchor_->rotation() * wall.normal).head<2>().normalized();
+      early_walls_[wall.id] = {normal, (wall.p1 - wall.p0).norm()};
+    }
+    std::vector<WallDirection> directions;
+    for (const auto& [id, direction] : early_walls_) directions.push_back(direction);
+    const std::optional<HeadingAlignment> aligned = alignHeading(associator_->faces(), directions, heading_params_);
+    if (!aligned || poses_.empty()) {
+      spdlog::trace("plan integration: no initial heading from {} walls", directions.size());
+      return;
+    }
+    const Eigen::Vector3d centre = *view_anchor_ * poses_.begin()->second.translation();
+    const SE3 turn(Eigen::AngleAxisd(aligned->offset_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero());
+    heading_ = SE3(Eigen::Matrix3d::Identity(), centre) * turn * SE3(Eigen::Matrix3d::Identity(), -centre);
+    anchor_ = heading_ * *view_anchor_;
+    heading_deg_ = aligned->offset_rad * 180.0 / M_PI;
+    // The walls now know the start's yaw better than init_pose.tum: Steps 1 and 2 hold it that firmly.
+    propagation_.initial_sigma_yaw_rad = std::min(initial_sigma_yaw_rad_, heading_sigma_rad_);
+    spdlog::debug("plan integration: initial heading turned by {:.2f} deg ({} walls, {:.1f} m, {:.0f} % agreeing)", *heading_deg_,
+                  directions.size(), aligned->wall_length_m, 100.0 * aligned->agreement);
   }
 
   DetectedWall inPlanFrame(const ConfirmedWall& wall) const {
@@ -288,10 +335,12 @@ class PlanIntegrationModule : public Module {
     correction->map = *map_;
     correction->T_plan_world = *anchor_;
     const SE3 T_world_plan = anchor_->inverse();
+    double shift_m = 0.0;
     for (const std::size_t k : moved) {
       correction->keyframes.push_back({ids[k], poses_[ids[k]], T_world_plan * corrected[k]});
-      max_shift_m_ = std::max(max_shift_m_, (corrected[k].translation() - problem.poses[k].translation()).norm());
+      shift_m = std::max(shift_m, (corrected[k].translation() - problem.poses[k].translation()).norm());
     }
+    max_shift_m_ = std::max(max_shift_m_, shift_m);
     std::set<std::uint64_t> fresh;
     for (const CorrectedTarget& target : aligned.targets) {
       const std::uint64_t id = ids[target.keyframe];
@@ -312,8 +361,8 @@ class PlanIntegrationModule : public Module {
     }
     ++corrections_;
     keyframes_moved_ += correction->keyframes.size();
-    spdlog::debug("plan integration: wall {} -> face {} ({}), {} targets, {} keyframes moved", wall.id, face.id,
-                  toString(face.wall_class), aligned.targets.size(), correction->keyframes.size());
+    spdlog::debug("plan integration at {:.3f}: wall {} -> face {} ({}), {} targets, {} keyframes moved by up to {:.3f} m", t,
+                  wall.id, face.id, toString(face.wall_class), aligned.targets.size(), correction->keyframes.size(), shift_m);
     sent_.push_back(correction);
     out.emit("plan_correction", correction);
     return true;
@@ -379,7 +428,15 @@ class PlanIntegrationModule : public Module {
   std::optional<WallAssociator> associator_;
   std::size_t cavity_faces_ = 0;  // plan faces looking into a cavity, no candidates
   std::optional<std::uint64_t> map_;
-  std::optional<SE3> anchor_;  // T_plan_world of map_
+  std::optional<SE3> anchor_;       // T_plan_world of map_: the view's, turned by heading_ until the first correction
+  std::optional<SE3> view_anchor_;  // the SLAM's T_plan_world, as the last view gave it
+  SE3 heading_;                     // the initial heading's turn about the first keyframe (plan frame)
+  bool heading_alignment_ = false;
+  HeadingAlignmentParams heading_params_;
+  std::optional<double> heading_deg_;
+  double initial_sigma_yaw_rad_ = 0.0;  // initial_pose_sigma.yaw_deg
+  double heading_sigma_rad_ = 0.0;      // how well the heading alignment knows the start's yaw
+  std::map<int, WallDirection> early_walls_;  // confirmed walls before the first correction (plan frame, unturned)
   std::optional<SE3> anchor_pose_;  // the map's first keyframe (plan frame) at the first correction
   std::set<std::uint64_t> known_;   // keyframes seen in this map's views
   std::set<std::uint64_t> seams_;   // first keyframes after a map merge

@@ -260,11 +260,48 @@ TEST_F(PlanIntegrationModuleTest, AnInitialPoseKnownToBeOffLetsTheFirstMatchTurn
   }
 }
 
+// With walls facing two ways (6.5 m in all) the start's 4 deg are measured against the plan's directions
+// before any match: the first correction carries the turn in its anchor and every keyframe, the first
+// one too, lands on the plan's heading and the south wall. One wall alone (3.5 m, the test above) is too
+// little to measure a heading from.
+TEST_F(PlanIntegrationModuleTest, TheWallsMeasureTheInitialHeadingBeforeTheFirstMatch) {
+  std::unique_ptr<Module> module = make("{initial_pose_sigma: {xy_m: 0.5, yaw_deg: 5}}");
+  Collector out;
+  walk(*module, out, true, true, turnedPose);
+  auto walls = southWallTurned();
+  ConfirmedWall east;  // the room's east face (x = 10.5, facing -x), seen from the last keyframes
+  east.id = 8;
+  east.normal = kInitialTurn.rotation() * -Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d p0 = kInitialTurn * Eigen::Vector3d(10.5, 1.0, 0.0), p1 = kInitialTurn * Eigen::Vector3d(10.5, 4.0, 0.0);
+  east.distance = east.normal.dot(p0);
+  east.p0 = p0.head<2>(), east.p1 = p1.head<2>();
+  for (int k = 25; k < kKeyframes; ++k) {
+    east.measurements.push_back({static_cast<std::uint64_t>(k), -Eigen::Vector3d::UnitX(), -(10.5 - truePose(k).translation().x())});
+  }
+  const_cast<WallsMessage&>(*walls).walls.push_back(east);
+  module->process("walls", walls, out);
+
+  EXPECT_NEAR(module->report()["initial_heading_deg"].get<double>(), -4.0, 0.2);
+  ASSERT_FALSE(out.sent["plan_correction"].empty());
+  const auto& correction = static_cast<const PlanCorrectionMessage&>(*out.sent["plan_correction"].front());
+  EXPECT_NEAR(yawOf(correction.T_plan_world.rotation()), -4.0 * M_PI / 180.0, 0.2 * M_PI / 180.0);
+  std::vector<std::uint64_t> ids;
+  for (int k = 0; k < kKeyframes; ++k) ids.push_back(static_cast<std::uint64_t>(k));
+  const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, ids);
+  for (int k : {0, 15, 22, kKeyframes - 1}) {
+    const SE3 delta = deltas.count(k) ? deltas.at(k) : SE3();
+    const SE3 in_plan = correction.T_plan_world * delta * turnedPose(k);
+    EXPECT_LT(std::abs(in_plan.translation().y() - truePose(k).translation().y()), 0.05) << "keyframe " << k;
+    EXPECT_NEAR(yawOf(in_plan.rotation()), 0.0, 0.3 * M_PI / 180.0) << "keyframe " << k;
+  }
+}
+
 TEST_F(PlanIntegrationModuleTest, BadParametersAreErrors) {
   EXPECT_THROW(make("{plan: /etc/floorplan.png}"), Error);
   EXPECT_THROW(make("{min_observers: 0}"), Error);
   EXPECT_THROW(make("{initial_pose_sigma: {yaw_deg: 100}}"), Error);
   EXPECT_THROW(make("{initial_pose_sigma: {xy_m: -1}}"), Error);
+  EXPECT_THROW(make("{heading_alignment: {sigma_deg: 0}}"), Error);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 """What the benchmark scripts share: running a command visibly, reading a suite, rendering its datasets
 once into a cache folder."""
+import json
 import os
 import pathlib
 import subprocess
@@ -30,3 +31,17 @@ def dataset(binary, cache, scenario):
     if not (folder / "groundtruth.tum").exists():
         run([binary, "simulate", "--scenario", scenario, "--out", folder])
     return folder
+
+
+def fmt(value, digits=3):
+    """A number for a markdown table; '-' when missing."""
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def write_results(out, result, lines):
+    """`result` as <out>.json and the table `lines` as <out>.md (folders made), the table also printed."""
+    out = pathlib.Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
+    out.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))

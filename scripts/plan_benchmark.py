@@ -16,7 +16,7 @@ import json
 import pathlib
 import sys
 
-from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, fmt, load_suite, run, write_results
 
 
 def run_and_score(binary, config, data, run_dir, clip_s, mode):
@@ -73,13 +73,6 @@ def main():
                for name in configs}
     result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
               "runs": rows, "mean": summary}
-    out = pathlib.Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.with_suffix(".json").write_text(json.dumps(result, indent=1) + "\n")
-
-    def fmt(value, digits=3):
-        return "-" if value is None else f"{value:.{digits}f}"
-
     lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "
              f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, one run each:", "",
              "| scenario | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
@@ -94,8 +87,7 @@ def main():
     for name, s in summary.items():
         lines.append(f"| {name} | {fmt(s['ape_2d_rmse_m'])} | {fmt(s['score_localization'], 1)} | {fmt(s['ape_3d_rmse_m'])} | "
                      f"{fmt(s['score_slam'], 1)} |")
-    out.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_results(args.out, result, lines)
     return 0
 
 

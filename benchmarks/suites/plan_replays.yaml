@@ -19,3 +19,4 @@ configs:
   no_persistence: ../../configs/ablations/no_persistence.yaml
   isotropic_prior: ../../configs/ablations/isotropic_prior.yaml
   no_drift_gate: ../../configs/ablations/no_drift_gate.yaml
+  walls_shipped: ../../configs/ablations/walls_shipped.yaml

@@ -2,8 +2,8 @@
 # robustness case (the demo_init_error scenario): the first keyframe is held at the initial pose only that
 # firmly (Steps 1 and 2), a first correction on an axis spreads from the start and may turn the map by up
 # to 3 sigmas, and the association's gate starts wider, as if 15 m had been walked (1 + 0.1 x 15 = 2.5 m).
-# Before the first correction the initial alignment turns and shifts the map by what the confirmed walls
-# measure against the plan's directions and faces (on by default with initial_pose_sigma; plan-integration.md).
+# Before the first correction the heading alignment turns the map by what the confirmed walls measure
+# against the plan's directions (on by default with initial_pose_sigma; docs/plan-integration.md).
 description: MVP-SLAM with an initial pose known to within 0.5 m and 5 deg
 base: ../full.yaml
 modules:

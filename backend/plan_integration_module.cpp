@@ -302,7 +302,9 @@ class PlanIntegrationModule : public Module {
                   face.id, face.p0.x(), face.p0.y(), face.p1.x(), face.p1.y(), face.normal.x(), face.normal.y());
     spdlog::trace("  cost {:.3g} -> {:.3g}, detected az {:.3f} d {:.3f} -> az {:.3f} d {:.3f}, plan az {:.3f} d {:.3f}", aligned.initial_cost, aligned.final_cost,
                   problem.detected.azimuth, problem.detected.distance, aligned.detected.azimuth, aligned.detected.distance, problem.plan.azimuth, problem.plan.distance);
-    if (!bounded(aligned, problem.poses, gate_m)) {
+    const TargetMove move = largestMove(aligned, problem.poses);
+    spdlog::trace("  Step 1 moves its targets by up to {:.3f} m and {:.2f} deg (gate {:.2f} m)", move.shift_m, move.turn_rad * 180.0 / M_PI, gate_m);
+    if (!bounded(move, gate_m)) {
       ++outcomes_["correction_too_large"];
       return false;
     }
@@ -376,20 +378,29 @@ class PlanIntegrationModule : public Module {
             {"max", *std::max_element(association_times_s_.begin(), association_times_s_.end())}};
   }
 
+  struct TargetMove {
+    double shift_m = 0.0, turn_rad = 0.0;
+  };
+
   // A match moves its observers at most by what the association's gate allowed and turns them by at most
   // max_turn_deg: a bigger correction means the match is wrong (on floor_2-2025-05-05 a 0.43 m plan face
   // 3.6 deg off its wall turned the map and sent it 3 m off), and the paper's corrections are bounded.
   // The first correction may also turn the map by what the initial pose's yaw may be off (3 sigmas).
-  bool bounded(const MiniGraphResult& aligned, const std::vector<SE3>& poses, double gate_m) const {
+  bool bounded(const TargetMove& move, double gate_m) const {
     const double max_turn = stored_.empty() ? std::max(max_turn_deg_ * M_PI / 180.0, 3.0 * propagation_.initial_sigma_yaw_rad)
                                             : max_turn_deg_ * M_PI / 180.0;
+    return move.shift_m <= gate_m && move.turn_rad <= max_turn;
+  }
+
+  // The farthest and the most any of Step 1's targets moves and turns its keyframe.
+  static TargetMove largestMove(const MiniGraphResult& aligned, const std::vector<SE3>& poses) {
+    TargetMove move;
     for (const CorrectedTarget& target : aligned.targets) {
       const SE3& before = poses[target.keyframe];
-      if ((target.target.translation() - before.translation()).norm() > gate_m) return false;
-      const double turn = std::abs(std::remainder(yawOf(target.target.quaternion()) - yawOf(before.quaternion()), 2 * M_PI));
-      if (turn > max_turn) return false;
+      move.shift_m = std::max(move.shift_m, (target.target.translation() - before.translation()).norm());
+      move.turn_rad = std::max(move.turn_rad, std::abs(std::remainder(yawOf(target.target.quaternion()) - yawOf(before.quaternion()), 2 * M_PI)));
     }
-    return true;
+    return move;
   }
 
   // Step 2 could not bring a fresh target within max_disagreement_m of where Step 1 put it across its

@@ -12,6 +12,14 @@
 namespace mvp {
 namespace {
 
+// `normals` with those within `snap_dot` of `axis` replaced by it (its sign kept: n n^T is what counts).
+std::vector<Eigen::Vector3d> snappedTo(const Eigen::Vector3d& axis, std::vector<Eigen::Vector3d> normals, double snap_dot) {
+  for (Eigen::Vector3d& m : normals) {
+    if (std::abs(m.dot(axis)) >= snap_dot) m = m.dot(axis) >= 0.0 ? axis : Eigen::Vector3d(-axis);
+  }
+  return normals;
+}
+
 bool sameAxis(const std::vector<Eigen::Vector3d>& normals, const Eigen::Vector3d& n, double parallel_dot) {
   return std::any_of(normals.begin(), normals.end(),
                      [&](const Eigen::Vector3d& m) { return std::abs(m.dot(n)) >= parallel_dot; });
@@ -24,6 +32,7 @@ PropagationParams PropagationParams::fromConfig(const ConfigNode& node) {
   p.backward_keyframes = node.getInRange<std::size_t>("backward_keyframes", p.backward_keyframes, 0, 100000);
   p.min_same_axis_priors = node.getInRange<int>("min_same_axis_priors", p.min_same_axis_priors, 0, 100000);
   p.parallel_dot = node.getInRange<double>("parallel_dot", p.parallel_dot, 0.0, 1.0);
+  p.axis_snap_deg = node.getInRange<double>("axis_snap_deg", p.axis_snap_deg, 0.0, 45.0);
   p.relative = RelativeEdgeSigmas::fromConfig(node);
   p.prior = PlanPriorWeights::fromConfig(node.child("prior", true), p.prior);
   p.anchor_sigma_m = node.getInRange<double>("anchor_sigma_m", p.anchor_sigma_m, 1e-6, 100.0);
@@ -94,9 +103,10 @@ PropagationResult propagateCorrection(const PropagationProblem& p, const Propaga
     relativeEdge(k, k + 1, p.seams.count(k + 1) && !covisible.count({k, k + 1}));
   }
   PropagationResult result;
+  const double snap_dot = std::cos(params.axis_snap_deg * M_PI / 180.0);
   for (const StoredCorrection& c : p.previous) {
     if (c.keyframe < begin) continue;
-    graph.emplace<PlanPriorFactor>(X(c.keyframe), c.target, c.wall_normals, params.prior);
+    graph.emplace<PlanPriorFactor>(X(c.keyframe), c.target, snappedTo(axis, c.wall_normals, snap_dot), params.prior);
     result.same_axis_priors += c.keyframe < fresh_begin && sameAxis(c.wall_normals, axis, params.parallel_dot);
   }
   for (const CorrectedTarget& t : p.fresh) {

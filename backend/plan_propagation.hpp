@@ -33,6 +33,11 @@ struct PropagationParams {
   std::size_t backward_keyframes = 20;  // the window starts this far before the anchor (or the fresh span)
   int min_same_axis_priors = 3;         // extend further back until this many same-axis priors are inside
   double parallel_dot = 0.9;            // |n_i . n_j| for "same axis", the association's value
+  // Earlier priors' normals within this angle of the fresh wall's are taken along it. Plan faces of one
+  // building axis are drawn up to a degree apart; two stiff directions that far apart leave the window
+  // held along the wall only by their tilt, so a 6 cm disagreement across the walls slid a whole
+  // floor_4 map 4.2 m along them (0.75 deg, 57 fresh and 32 earlier priors).
+  double axis_snap_deg = 5.0;
   RelativeEdgeSigmas relative;          // as Step 1's
   PlanPriorWeights prior = PlanPriorWeights::propagation();
   // Once corrections exist, the map's first keyframe is no longer fixed when the window reaches it: it is

@@ -25,11 +25,12 @@ def load_suite(path, subset=""):
     return suite, scenarios
 
 
-def dataset(binary, cache, scenario):
-    """The scenario's rendered dataset folder in the cache, rendered when missing."""
-    folder = pathlib.Path(cache) / scenario
+def dataset(binary, cache, scenario, seed=None):
+    """The scenario's rendered dataset folder in the cache, rendered when missing: <scenario> with the
+    scenario's own seed, <scenario>__seed<N> with seed N."""
+    folder = pathlib.Path(cache) / (scenario if seed is None else f"{scenario}__seed{seed}")
     if not (folder / "groundtruth.tum").exists():
-        run([binary, "simulate", "--scenario", scenario, "--out", folder])
+        run([binary, "simulate", "--scenario", scenario, "--out", folder, *([] if seed is None else ["--seed", seed])])
     return folder
 
 

@@ -6,10 +6,12 @@ markdown table; finished runs are kept, so an interrupted benchmark resumes.
 
   python3 scripts/plan_benchmark.py [--suite benchmarks/suites/plan_replays.yaml] [--configs full,no_plan]
       [--scenarios a,b] [--build build] [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/plan_replays]
-      [--deterministic]
+      [--deterministic] [--seeds 1,2,3]
 
 --deterministic runs single-threaded (pipeline.threads 0): repeatable, and independent of what else the
 machine runs (threaded runs on a loaded machine map less); run folders get a __deterministic suffix.
+--seeds renders each scenario with each simulator seed (appearance, as-built deviations, sensor noise);
+seed 1 is the scenarios' own, the others are rendered into <scenario>__seed<N> and their runs named so.
 """
 import argparse
 import json
@@ -50,6 +52,7 @@ def main():
     parser.add_argument("--cache", default=DEFAULT_CACHE)
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/plan_replays"))
     parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
+    parser.add_argument("--seeds", default="1", help="comma-separated simulator seeds (1: the scenarios' own)")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -61,31 +64,38 @@ def main():
     mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
     suffix = "__deterministic" if args.deterministic else ""
 
+    seeds = [int(s) for s in args.seeds.split(",")]
     rows = []
-    for scenario in scenarios:
-        data = dataset(binary, cache, scenario)
-        for name, config in configs.items():
-            run_dir = cache / "runs" / f"{scenario}__plan_{name}_{suite['clip_s']}s{suffix}"
-            rows.append({"scenario": scenario, "config": name, **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
+    for seed in seeds:
+        for scenario in scenarios:
+            data = dataset(binary, cache, scenario, None if seed == 1 else seed)
+            seeded = scenario if seed == 1 else f"{scenario}__seed{seed}"
+            for name, config in configs.items():
+                run_dir = cache / "runs" / f"{seeded}__plan_{name}_{suite['clip_s']}s{suffix}"
+                rows.append({"scenario": scenario, "seed": seed, "config": name,
+                             **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
 
-    summary = {name: {key: mean([r[key] for r in rows if r["config"] == name])
-                      for key in ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")}
-               for name in configs}
+    keys = ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")
+    summary = {name: {key: mean([r[key] for r in rows if r["config"] == name]) for key in keys} for name in configs}
+    per_seed = {seed: {name: {key: mean([r[key] for r in rows if r["config"] == name and r["seed"] == seed]) for key in keys}
+                       for name in configs} for seed in seeds}
     result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
-              "runs": rows, "mean": summary}
+              "seeds": seeds, "runs": rows, "mean": summary, "mean_per_seed": per_seed}
     lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "
-             f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, one run each:", "",
-             "| scenario | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, "
+             f"simulator seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}, one run each:", "",
+             "| scenario | seed | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append(f"| {r['scenario']} | {r['config']} | {100 * r['coverage']:.1f} % | {fmt(r['ape_2d_rmse_m'])} | "
+        lines.append(f"| {r['scenario']} | {r['seed']} | {r['config']} | {100 * r['coverage']:.1f} % | {fmt(r['ape_2d_rmse_m'])} | "
                      f"{fmt(r['score_localization'], 1)} | {fmt(r['ape_3d_rmse_m'])} | {fmt(r['score_slam'], 1)} | "
                      f"{fmt(r['matching_precision'], 2)} / {fmt(r['matching_recall'], 2)} | {r['committed']} | "
                      f"{r['keyframes_moved']} | {r['realtime_factor']:.2f} |")
-    lines += ["", "Mean over the scenarios:", "", "| config | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score |",
-              "|---|---:|---:|---:|---:|"]
-    for name, s in summary.items():
-        lines.append(f"| {name} | {fmt(s['ape_2d_rmse_m'])} | {fmt(s['score_localization'], 1)} | {fmt(s['ape_3d_rmse_m'])} | "
+    lines += ["", "Mean over the scenarios (and seeds):", "", "| config | seed | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score |",
+              "|---|---|---:|---:|---:|---:|"]
+    means = [(name, str(seed), per_seed[seed][name]) for name in configs for seed in seeds] if len(seeds) > 1 else []
+    for name, seed, s in means + [(name, "all", summary[name]) for name in configs]:
+        lines.append(f"| {name} | {seed} | {fmt(s['ape_2d_rmse_m'])} | {fmt(s['score_localization'], 1)} | {fmt(s['ape_3d_rmse_m'])} | "
                      f"{fmt(s['score_slam'], 1)} |")
     write_results(args.out, result, lines)
     return 0

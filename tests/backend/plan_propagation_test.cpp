@@ -85,6 +85,37 @@ TEST(PlanPropagation, AFirstCorrectionOnAnAxisMovesAnUncertainInitialPose) {
   for (int k = 0; k < kKeyframes; ++k) EXPECT_LT(across(uncertain.poses[k], k), 0.03) << k;
 }
 
+// floor_4's failure in small: the fresh wall's face is drawn 0.75 deg askew of the earlier one's, and
+// its keyframes, which also carry the earlier correction, are asked 0.3 m further across. Taken as they
+// are, the two stiff directions hold the keyframes along the walls only by their tilt, and the
+// disagreement slides the whole chain along them (the start held at 0.5 m); along one axis, it is split
+// across the walls.
+TEST(PlanPropagation, NearlyParallelWallsDoNotSlideTheMapAlongThem) {
+  PropagationParams params;
+  params.backward_keyframes = 20;  // the window reaches the start, held at 0.5 m
+  params.initial_sigma_m = 0.5;
+  params.initial_sigma_yaw_rad = 0.0175;
+  PropagationProblem p = problem({40, 42, 44, 46, 48, 50});  // the room's other wall, seen by the same keyframes
+  for (int k = 0; k < kKeyframes; ++k) p.poses[k] = truePose(k);
+  p.anchor = p.poses[0];
+  const double tilt = 0.75 * M_PI / 180.0;
+  for (CorrectedTarget& t : p.fresh) {
+    t.target = SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.3, 0.0)) * truePose(static_cast<int>(t.keyframe));
+    t.wall_normal = Eigen::Vector3d(-std::sin(tilt), std::cos(tilt), 0.0);
+  }
+  const auto largestSlide = [&](const PropagationResult& r) {
+    double slide = 0.0;
+    for (int k = 0; k < kKeyframes; ++k) slide = std::max(slide, std::abs(r.poses[k].translation().x() - p.poses[k].translation().x()));
+    return slide;
+  };
+  params.axis_snap_deg = 0.0;
+  EXPECT_GT(largestSlide(propagateCorrection(p, params)), 1.0);
+  params.axis_snap_deg = 5.0;
+  const PropagationResult snapped = propagateCorrection(p, params);
+  EXPECT_LT(largestSlide(snapped), 0.05);
+  for (int k = 40; k <= 50; ++k) EXPECT_GT(snapped.poses[k].translation().y() - p.poses[k].translation().y(), 0.02) << k;
+}
+
 TEST(PlanPropagation, BadProblemsAreErrors) {
   PropagationProblem p = problem({});
   p.fresh.clear();

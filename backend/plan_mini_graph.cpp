@@ -128,7 +128,7 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
     throw Error("plan mini-graph", "alignment", "the wall length and the plan tolerance must be positive");
   }
   const double sigma_angle = std::max(params.alignment_sigma_angle, std::sqrt(2.0) * params.wall_end_sigma_m / p.detected_length_m);
-  graph.emplace<PlaneAlignmentFactor>(W(0), F(0), sigma_angle, p.plan_tolerance_m);
+  graph.emplace<PlaneAlignmentFactor>(W(0), F(0), sigma_angle, p.plan_tolerance_m, p.detected_centre.head<2>());
   std::size_t first_observer = p.poses.size();
   for (const WallObservationOf& o : p.observations) first_observer = std::min(first_observer, o.keyframe);
   const RelativeEdgeSigmas model = driftModelFor(p, first_observer, sigma_angle, params);

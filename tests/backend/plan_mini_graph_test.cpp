@@ -59,9 +59,11 @@ TEST(PlanMiniGraph, AligningTheDetectedWallCorrectsItsObservers) {
     // Free: observers 20-35 and their covisibility neighbours 18-37.
     ASSERT_EQ(r.targets.size(), 20u) << "earlier " << earlier;
     EXPECT_EQ(r.targets.front().keyframe, 18u);
-    // W_s lands within its angular accuracy (2 cm at each end of 7.5 m: 0.004 rad) and the plan tolerance.
+    // W_s lands within its angular accuracy (2 cm at each end of 7.5 m: 0.004 rad) and, where it lies,
+    // within the plan tolerance of the face.
     EXPECT_NEAR(std::remainder(r.detected.azimuth - kPlanWall.azimuth, 2 * M_PI), 0.0, 0.004);
-    EXPECT_NEAR(r.detected.distance, kPlanWall.distance, 0.02);
+    const Eigen::Vector3d on_wall = p.detected_centre - r.detected.signedDistance(p.detected_centre) * r.detected.normal();
+    EXPECT_NEAR(kPlanWall.signedDistance(on_wall), 0.0, 0.02);
     for (const CorrectedTarget& t : r.targets) {
       const int k = static_cast<int>(t.keyframe);
       if (k < 20 || k > 35) continue;  // the observers

@@ -12,10 +12,10 @@
 namespace mvp {
 namespace {
 
-// `normals` with those within `snap_dot` of `axis` replaced by it (its sign kept: n n^T is what counts).
+// `normals` with those within `snap_dot` of `axis` (either way) replaced by it: the prior counts n n^T.
 std::vector<Eigen::Vector3d> snappedTo(const Eigen::Vector3d& axis, std::vector<Eigen::Vector3d> normals, double snap_dot) {
   for (Eigen::Vector3d& m : normals) {
-    if (std::abs(m.dot(axis)) >= snap_dot) m = m.dot(axis) >= 0.0 ? axis : Eigen::Vector3d(-axis);
+    if (std::abs(m.dot(axis)) >= snap_dot) m = axis;
   }
   return normals;
 }

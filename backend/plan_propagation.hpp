@@ -35,8 +35,8 @@ struct PropagationParams {
   double parallel_dot = 0.9;            // |n_i . n_j| for "same axis", the association's value
   // Earlier priors' normals within this angle of the fresh wall's are taken along it. Plan faces of one
   // building axis are drawn up to a degree apart; two stiff directions that far apart leave the window
-  // held along the wall only by their tilt, so a 6 cm disagreement across the walls slid a whole
-  // floor_4 map 4.2 m along them (0.75 deg, 57 fresh and 32 earlier priors).
+  // held along the wall only by their tilt, so a disagreement across the walls slid a whole floor_4
+  // map 4.2 m along them (0.75 deg, 57 fresh and 32 earlier priors).
   double axis_snap_deg = 5.0;
   RelativeEdgeSigmas relative;          // as Step 1's
   PlanPriorWeights prior = PlanPriorWeights::propagation();

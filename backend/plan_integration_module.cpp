@@ -347,7 +347,11 @@ class PlanIntegrationModule : public Module {
     for (const CorrectedTarget& target : aligned.targets) {
       const std::uint64_t id = ids[target.keyframe];
       fresh.insert(id);
-      correction->priors.push_back({id, T_world_plan * target.target, {T_world_plan.rotation() * target.wall_normal},
+      // The SLAM's prior holds the keyframe where it is written back: at Step 1's target, away from the
+      // propagated state, every later local BA would pull these keyframes off their IMU-consistent chain
+      // (floor_1: the odometry's scale 2.5 % long for 40 s after one match). Step 2's own store keeps
+      // Step 1's target, the plan's word for the next propagations.
+      correction->priors.push_back({id, T_world_plan * corrected[target.keyframe], {T_world_plan.rotation() * target.wall_normal},
                                     face.wall_class == WallClass::Exterior});
       StoredCorrection& stored = stored_[id];  // its `keyframe` index is set when it is used
       stored.target = target.target;

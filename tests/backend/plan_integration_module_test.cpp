@@ -137,6 +137,15 @@ TEST_F(PlanIntegrationModuleTest, ACommittedMatchMovesTheDriftedKeyframesOntoThe
   EXPECT_FALSE(correction.priors.empty());
   // The room's walls are the building's outer walls: the priors say so (the essential graph takes only these).
   for (const PlanPriorTarget& prior : correction.priors) EXPECT_TRUE(prior.exterior);
+  // A prior holds its keyframe where the correction wrote it back: at any other pose (Step 1's target)
+  // the next local BA would pull it off the propagated, IMU-consistent state.
+  std::map<std::uint64_t, SE3> written_back;
+  for (const PlanCorrectionMessage::Moved& moved : correction.keyframes) written_back[moved.keyframe] = moved.after;
+  for (const PlanPriorTarget& prior : correction.priors) {
+    ASSERT_TRUE(written_back.count(prior.keyframe)) << "prior on keyframe " << prior.keyframe << " not written back";
+    EXPECT_LT((prior.target.translation() - written_back.at(prior.keyframe).translation()).norm(), 1e-9);
+    EXPECT_LT((prior.target.rotation() - written_back.at(prior.keyframe).rotation()).norm(), 1e-9);
+  }
   std::vector<std::uint64_t> ids;
   for (int k = 0; k < kKeyframes; ++k) ids.push_back(static_cast<std::uint64_t>(k));
   const std::map<std::uint64_t, SE3> deltas = keyframeDeltas(correction, ids);

@@ -116,6 +116,7 @@ json trajectoryReportJson(const TrajectoryEvaluation& e) {
                      {"skipped_head_s", e.rules.skip_s},
                      {"min_coverage", kMinimumCoverage},
                      {"score_decay_per_m", kScoreDecayPerMetre}};
+  if (e.rules.window_s) report["rules"]["window_s"] = *e.rules.window_s;
   return report;
 }
 

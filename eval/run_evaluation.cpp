@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/io/asl_dataset.hpp"
+#include "core/io/json_file.hpp"
 #include "core/pipeline/run_pipeline.hpp"
 #include "eval/ply_points.hpp"
 #include "eval/report_json.hpp"
@@ -57,6 +58,22 @@ std::vector<StampedPose> readTrajectory(const std::string& path, const char* wha
   return readTum(path);
 }
 
+// The window of the data a clipped run was given (run.json `clip_s`, written by asl_source), if any.
+std::optional<std::array<double, 2>> runWindow(const std::string& run_dir) {
+  if (run_dir.empty()) return std::nullopt;
+  const fs::path run_json = fs::path(run_dir) / "run.json";
+  std::error_code ec;
+  if (!fs::exists(run_json, ec)) return std::nullopt;
+  const nlohmann::json run = readJsonFile(run_json.string());
+  if (!run.contains("clip_s")) return std::nullopt;
+  const nlohmann::json& clip = run["clip_s"];
+  if (!clip.is_array() || clip.size() != 2 || !clip[0].is_number() || !clip[1].is_number() ||
+      clip[0].get<double>() > clip[1].get<double>()) {
+    throw Error(run_json.string(), "clip_s", "is not a [first, last] pair of frame times in seconds");
+  }
+  return std::array<double, 2>{clip[0].get<double>(), clip[1].get<double>()};
+}
+
 }  // namespace
 
 RunEvaluation evaluateRun(const EvaluationRequest& request) {
@@ -81,7 +98,9 @@ RunEvaluation evaluateRun(const EvaluationRequest& request) {
     evaluation.estimate = imuToCam0(evaluation.estimate, rig.camera(0).T_imu_cam, rig.camera(0).time_shift_s);
   }
 
-  evaluation.trajectory = evaluateTrajectory(evaluation.reference, evaluation.estimate, request.rules,
+  TrajectoryRules rules = request.rules;
+  if (!rules.window_s) rules.window_s = runWindow(request.run_dir);
+  evaluation.trajectory = evaluateTrajectory(evaluation.reference, evaluation.estimate, rules,
                                              evaluation.inputs.reference, evaluation.inputs.estimate);
 
   if (!evaluation.inputs.walls.empty()) {
@@ -139,9 +158,10 @@ std::string summaryLine(const RunEvaluation& evaluation) {
   const TrajectoryEvaluation& t = evaluation.trajectory;
   char text[512];
   std::snprintf(text, sizeof(text),
-                "coverage %.2f%% (%zu/%zu poses) | Localization APE 2D %.3f m, score %.1f | SLAM APE 3D %.3f m, "
+                "coverage %.2f%% (%zu/%zu poses%s) | Localization APE 2D %.3f m, score %.1f | SLAM APE 3D %.3f m, "
                 "score %.1f",
-                100.0 * t.coverage, t.matched_poses, t.evaluated_poses, t.ape_2d.rmse, t.score_localization,
+                100.0 * t.coverage, t.matched_poses, t.evaluated_poses, t.rules.window_s ? " of the run's clip" : "",
+                t.ape_2d.rmse, t.score_localization,
                 t.ape_3d.rmse, t.score_slam);
   std::string line = text;
   if (t.rpe.translation_m.count > 0) {

@@ -22,12 +22,31 @@ std::string timeSpan(const std::vector<StampedPose>& poses) {
   return text;
 }
 
+std::vector<StampedPose> insideWindow(const std::vector<StampedPose>& reference, const TrajectoryRules& rules,
+                                      const std::string& reference_name) {
+  if (!rules.window_s) return reference;
+  const auto [t0, t1] = *rules.window_s;
+  std::vector<StampedPose> inside;
+  for (const StampedPose& pose : reference) {
+    // From the first to the last frame the run was given (a microsecond for the stamps' rounding).
+    if (pose.t >= t0 - 1e-6 && pose.t <= t1 + 1e-6) inside.push_back(pose);
+  }
+  if (inside.empty() && !reference.empty()) {
+    char window[96];
+    std::snprintf(window, sizeof(window), "%.3f..%.3f s", t0, t1);
+    throw Error(reference_name, "", "no reference pose inside the run's window " + std::string(window) +
+                                        " (reference spans " + timeSpan(reference) + ")");
+  }
+  return inside;
+}
+
 }  // namespace
 
-TrajectoryEvaluation evaluateTrajectory(const std::vector<StampedPose>& reference,
+TrajectoryEvaluation evaluateTrajectory(const std::vector<StampedPose>& full_reference,
                                         const std::vector<StampedPose>& estimate, const TrajectoryRules& rules,
                                         const std::string& reference_name, const std::string& estimate_name) {
-  if (reference.empty()) throw Error(reference_name, "", "the reference trajectory holds no pose");
+  if (full_reference.empty()) throw Error(reference_name, "", "the reference trajectory holds no pose");
+  const std::vector<StampedPose> reference = insideWindow(full_reference, rules, reference_name);
   if (estimate.empty()) throw Error(estimate_name, "", "the estimated trajectory holds no pose");
   TrajectoryEvaluation result;
   result.rules = rules;

@@ -18,7 +18,7 @@ namespace mvp {
 namespace {
 
 // The keys of run.json that modules may report and that the contract puts at top level.
-constexpr const char* kLiftedKeys[] = {"keyframes", "maps", "initializer", "time_to_metric_scale_s"};
+constexpr const char* kLiftedKeys[] = {"keyframes", "maps", "initializer", "time_to_metric_scale_s", "clip_s"};
 
 // A dataset file in DIR/mav0 (EuRoC layout) or DIR, as AslDataset looks for it; empty when absent.
 fs::path datasetFile(const std::string& dataset_dir, const std::string& relative) {

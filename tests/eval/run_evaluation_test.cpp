@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 
 #include "core/error.hpp"
 #include "tests/eval/wall_test_support.hpp"
@@ -61,6 +62,40 @@ TEST(RunEvaluation, DatasetAndRunFolders) {
   const std::string summary = summaryLine(e);
   EXPECT_EQ(summary.find('\n'), std::string::npos);
   EXPECT_NE(summary.find("coverage 100.00%"), std::string::npos) << summary;
+}
+
+// A run given the first 10 s of the 20 s dataset (asl_source duration_s) writes clip_s into run.json:
+// the reference after its last frame is not counted against its coverage.
+TEST(RunEvaluation, AClippedRunIsScoredOnItsClip) {
+  const Folders folders = makeFolders();
+  const double t0 = folders.ground_truth.front().t;
+  std::vector<StampedPose> clip;
+  for (StampedPose pose : folders.ground_truth) {
+    pose.pose.translation().y() += 1.0;
+    if (pose.t <= t0 + 10.0) clip.push_back(pose);
+  }
+  writeTum(folders.run + "/trajectory.tum", clip);
+  EvaluationRequest request;
+  request.dataset_dir = folders.dataset;
+  request.run_dir = folders.run;
+  const double unclipped = evaluateRun(request).trajectory.coverage;
+  EXPECT_LT(unclipped, 0.4);  // 5 of the 15 evaluated seconds
+  std::ofstream(folders.run + "/run.json") << "{\"clip_s\": [" << std::setprecision(17) << t0 << ", "
+                                           << clip.back().t << "]}";
+  const RunEvaluation e = evaluateRun(request);
+  EXPECT_DOUBLE_EQ(e.trajectory.coverage, 1.0);
+  EXPECT_NEAR(e.trajectory.ape_2d.rmse, 1.0, 1e-9);
+  EXPECT_GT(e.trajectory.score_localization, 0.0);
+  EXPECT_TRUE(reportJson(e)["rules"].contains("window_s"));
+  EXPECT_NE(summaryLine(e).find("of the run's clip"), std::string::npos) << summaryLine(e);
+
+  std::ofstream(folders.run + "/run.json") << "{\"clip_s\": [5, 1]}";
+  try {
+    evaluateRun(request);
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.source(), folders.run + "/run.json") << error.what();
+  }
 }
 
 // Two ground-truth walls a (y = 0) and b (x = 0); the run detected a only.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/io/json_file.hpp"
 #include "tests/support/hilti_bag.hpp"
 #include "tests/support/run_cli.hpp"
 #include "tests/support/shared_data.hpp"
@@ -117,6 +118,26 @@ TEST(Cli, RunWritesTheRunFolder) {
   for (const char* file : {"trajectory.tum", "run.json", "config.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/run/" + file)) << file;
   }
+}
+
+// A run on the first seconds of a dataset says so in run.json (clip_s), and eval scores it on that clip:
+// full coverage, where the whole reference would leave it under the Hilti 99 % bar.
+TEST(Cli, AClippedRunIsEvaluatedOnItsClip) {
+  const std::string dir = test::scratchDir();
+  test::SyntheticDatasetOptions options;
+  options.duration_s = 12.0;
+  test::writeSyntheticDataset(dir + "/data", options);
+  const std::string run = "-q run --config " + kConfig + " --dataset " + dir + "/data --out " + dir;
+  ASSERT_EQ(runCli(run + "/whole").exit_code, 0);
+  ASSERT_EQ(runCli(run + "/clip --set modules.source.params.duration_s=8").exit_code, 0);
+  EXPECT_FALSE(readJsonFile(dir + "/whole/run.json").contains("clip_s"));
+  const nlohmann::json clip = readJsonFile(dir + "/clip/run.json")["clip_s"];
+  ASSERT_EQ(clip.size(), 2u);
+  EXPECT_NEAR(clip[1].get<double>() - clip[0].get<double>(), 8.0, 0.05);
+  const Result result = runCli("eval --dataset " + dir + "/data --run " + dir + "/clip");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("coverage 100.00%"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("of the run's clip"), std::string::npos) << result.output;
 }
 
 // The real-data path end to end: bag -> convert (with calibration) -> run -> submit.

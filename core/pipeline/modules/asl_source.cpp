@@ -67,7 +67,11 @@ class AslSource : public SourceModule {
   std::size_t framesProduced() const override { return frames_; }
 
   nlohmann::json report() const override {
-    return {{"frames", frames_}, {"skipped_images", skipped_}, {"imu_samples", imu_samples_}};
+    nlohmann::json report = {{"frames", frames_}, {"skipped_images", skipped_}, {"imu_samples", imu_samples_}};
+    // A window cut out of the data (start_offset_s, duration_s): the evaluation scores only the
+    // reference inside it, as the rest was never given to the run.
+    if (clipped_) report["clip_s"] = {first_frame_s_, last_frame_s_};
+    return report;
   }
 
  private:
@@ -91,7 +95,10 @@ class AslSource : public SourceModule {
       const auto& images = dataset_->images(static_cast<std::size_t>(camera));
       for (std::size_t i = 0; i < images.size(); ++i) {
         const double t = images[i].t_ns * 1e-9;
-        if (t < t_begin || t > t_end) continue;
+        if (t < t_begin || t > t_end) {
+          clipped_ = clipped_ || camera == cameras_.front();
+          continue;
+        }
         schedule_.push_back({t + shift, camera, i});
         if (camera == cameras_.front()) {
           first_frame_s_ = std::min(first_frame_s_, t);
@@ -153,6 +160,7 @@ class AslSource : public SourceModule {
   std::size_t imu_samples_ = 0;
   double first_frame_s_ = 0.0;
   double last_frame_s_ = 0.0;
+  bool clipped_ = false;  // frames of the first camera lie outside the window
 };
 
 }  // namespace

@@ -209,6 +209,7 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
   std::vector<std::optional<std::size_t>> representative(reference.size());
   std::vector<double> representative_distance(reference.size(), std::numeric_limits<double>::infinity());
   std::vector<std::optional<std::size_t>> wall_of(detected.size());
+  std::vector<std::optional<std::size_t>> other_wall_of(detected.size());  // an ignored detection's
   for (std::size_t k = 0; k < detected.size(); ++k) {
     DetectionOutcome& outcome = result.detections[k];
     if (detected[k].state != "confirmed") continue;  // stays kTentative
@@ -224,6 +225,7 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
     } else if (const auto other = bestWall(detected[k].face, ground_truth, other_walls, rules, nullptr)) {
       outcome.detection = DetectionStatus::kIgnored;
       outcome.ground_truth = other->second;
+      other_wall_of[k] = other->first;
     } else {
       outcome.detection = DetectionStatus::kFalsePositive;
       if (const auto column = bestWall(detected[k].face, ground_truth, column_faces, rules, nullptr)) {
@@ -252,14 +254,21 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
 
   for (std::size_t k = 0; k < detected.size(); ++k) {
     DetectionOutcome& outcome = result.detections[k];
-    if (outcome.detection == DetectionStatus::kTruePositive) {
+    const auto planFacesOf = [&](const FaceGroup& wall) {
       std::vector<WallFace> plan_faces;
-      for (std::size_t f : reference[*wall_of[k]]) {
+      for (std::size_t f : wall) {
         if (ground_truth[f].plan_face) plan_faces.push_back(*ground_truth[f].plan_face);
       }
-      outcome.match = judgeMatch(detected[k], plan_faces, rules);
+      return plan_faces;
+    };
+    if (outcome.detection == DetectionStatus::kTruePositive) {
+      outcome.match = judgeMatch(detected[k], planFacesOf(reference[*wall_of[k]]), rules);
     } else if (outcome.detection == DetectionStatus::kFalsePositive) {
       outcome.match = judgeMatch(detected[k], {}, rules);
+    } else if (outcome.detection == DetectionStatus::kIgnored && detected[k].plan_face) {
+      // Outside the detection scoring (a wall the map barely supports), but its match reached the
+      // back-end: it is judged on the as-built wall it lies on. Left unmatched, it is not judged.
+      outcome.match = judgeMatch(detected[k], planFacesOf(other_walls[*other_wall_of[k]]), rules);
     } else {
       continue;
     }

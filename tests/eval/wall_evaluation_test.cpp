@@ -63,8 +63,10 @@ TEST(WallEvaluation, DetectionAndMatchingCounts) {
       detectedWall(face({100, 100}, {105, 100}, {0, 1}), s.d),           // 4: nowhere: FP, matched: wrong
       detectedWall(face({100, 110}, {105, 110}, {0, 1}), std::nullopt),  // 5: nowhere: FP, unmatched
       detectedWall(face({30, 0}, {40, 0}, {0, 1}), s.d, "tentative"),    // 6: tentative: not a detection
-      detectedWall(face({1, 30}, {9, 30}, {0, -1}), s.e),                // 7: on invisible E: ignored
+      detectedWall(face({1, 30}, {9, 30}, {0, -1}), s.e),                // 7: on invisible E: ignored, correct match
       detectedWall(face({50, 50.05}, {50.4, 50.05}, {0, -1}), std::nullopt),  // 8: on the column: FP
+      detectedWall(face({2, 30.1}, {8, 30.1}, {0, -1}), s.a),            // 9: on E, ignored, matched to A: wrong
+      detectedWall(face({3, 30}, {7, 30}, {0, -1}), std::nullopt),       // 10: on E, ignored, unmatched: not judged
   };
   const WallEvaluation e = evaluateWalls(s.ground_truth, detected, s.map, true);
   EXPECT_EQ(e.detection.tp, 3u);  // A, B, C
@@ -89,11 +91,15 @@ TEST(WallEvaluation, DetectionAndMatchingCounts) {
   EXPECT_EQ(e.detections[3].match, MatchStatus::kMissed);
   EXPECT_EQ(e.detections[4].match, MatchStatus::kWrong);
   EXPECT_EQ(e.detections[5].match, MatchStatus::kRightlyUnmatched);
-  EXPECT_EQ(e.matching.tp, 1u);
-  EXPECT_EQ(e.matching.fp, 2u);
-  EXPECT_EQ(e.matching.fn, 1u);
-  EXPECT_NEAR(e.matching.precision(), 1.0 / 3.0, 1e-12);
-  EXPECT_DOUBLE_EQ(e.matching.recall(), 0.5);
+  // An ignored wall's match still reached the back-end: judged on the wall it lies on.
+  EXPECT_EQ(e.detections[7].match, MatchStatus::kCorrect);
+  EXPECT_EQ(e.detections[9].match, MatchStatus::kWrong);
+  EXPECT_EQ(e.detections[10].match, MatchStatus::kNotJudged);
+  EXPECT_EQ(e.matching.tp, 2u);  // 0, 7
+  EXPECT_EQ(e.matching.fp, 3u);  // 2, 4, 9
+  EXPECT_EQ(e.matching.fn, 1u);  // 3
+  EXPECT_NEAR(e.matching.precision(), 0.4, 1e-12);
+  EXPECT_NEAR(e.matching.recall(), 2.0 / 3.0, 1e-12);
 }
 
 TEST(WallEvaluation, OffsetsFromTheGroundTruthFaceAndTheMatchedPlanFace) {

@@ -38,6 +38,16 @@ def run_and_score(binary, config, data, run_dir, clip_s, mode):
             "realtime_factor": run_json["realtime_factor"], "maps": run_json.get("maps")}
 
 
+def rendered(data):
+    """What the dataset was rendered as (its scenario.json): a render of another duration cuts other doors
+    along its path, so it is another site, and its runs are not comparable."""
+    path = pathlib.Path(data) / "scenario.json"
+    if not path.exists():
+        return None
+    scenario = json.loads(path.read_text())
+    return {key: scenario.get(key) for key in ("seed", "duration_s", "frames", "doors_cut", "triangles")}
+
+
 def mean(values):
     values = [v for v in values if v is not None]
     return sum(values) / len(values) if values else None
@@ -72,7 +82,7 @@ def main():
             seeded = scenario if seed == 1 else f"{scenario}__seed{seed}"
             for name, config in configs.items():
                 run_dir = cache / "runs" / f"{seeded}__plan_{name}_{suite['clip_s']}s{suffix}"
-                rows.append({"scenario": scenario, "seed": seed, "config": name,
+                rows.append({"scenario": scenario, "seed": seed, "config": name, "dataset": rendered(data),
                              **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
 
     keys = ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")

@@ -74,6 +74,13 @@ std::vector<Variant> variants() {
   v.name = "drift_3pct", v.description = "3% drift instead of 1%";
   v.options.drift_fraction = 0.03;
   out.push_back(v);
+  v = out.front();
+  v.name = "partition_guard", v.description = "walls nearer an opposed face up to 0.5 m behind the best refused";
+  v.params.max_partition_m = 0.5;
+  out.push_back(v);
+  v.name = "partition_guard_3pct", v.description = "the same with 3% drift";
+  v.options.drift_fraction = 0.03;
+  out.push_back(v);
   return out;
 }
 

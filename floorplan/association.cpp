@@ -15,6 +15,7 @@ std::string toString(AssociationOutcome outcome) {
     case AssociationOutcome::AboveCeiling: return "above_ceiling";
     case AssociationOutcome::RunnerUpTooClose: return "runner_up_too_close";
     case AssociationOutcome::SameClassCompetitor: return "same_class_competitor";
+    case AssociationOutcome::BehindOpposedFace: return "behind_opposed_face";
   }
   return "unknown";
 }
@@ -100,6 +101,20 @@ AssociationResult WallAssociator::associate(const DetectedWall& wall, double l) 
         c.delta_d <= params_.competitor_distance_ratio * best.delta_d + params_.competitor_distance_m) {
       result.outcome = AssociationOutcome::SameClassCompetitor;
       return result;
+    }
+  }
+  if (params_.max_partition_m > 0.0) {
+    for (std::size_t k = 1; k < result.candidates.size(); ++k) {
+      const AssociationCandidate& c = result.candidates[k];
+      // Seen from the best face's side, a surface where the partition's far face is: the near face
+      // was not built where it is drawn (a side not boarded yet), and matching it would pull the map
+      // across the partition's thickness.
+      const double behind = -best_face.signedDistance(faces_[c.face_index].midpoint());
+      if (c.overlap > 0.0 && c.delta_theta >= M_PI - max_angle && c.delta_d < best.delta_d && behind > 0.0 &&
+          behind <= params_.max_partition_m) {
+        result.outcome = AssociationOutcome::BehindOpposedFace;
+        return result;
+      }
     }
   }
   result.outcome = AssociationOutcome::Accepted;

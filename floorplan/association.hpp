@@ -26,6 +26,7 @@ enum class AssociationOutcome {
   AboveCeiling,         // best score above its class ceiling
   RunnerUpTooClose,     // runner-up score < margin x best
   SameClassCompetitor,  // a same-class face overlapping the wall at a comparable distance
+  BehindOpposedFace,    // the wall lies nearer the far face of the best face's partition: the near one unbuilt
 };
 std::string toString(AssociationOutcome outcome);
 

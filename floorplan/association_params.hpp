@@ -30,6 +30,9 @@ struct AssociationParams {
   double competitor_distance_ratio = 2.0;
   double competitor_distance_m = 0.1;
   double competitor_angle_deg = 20.0;  // choice: ... and facing within this of the detected wall
+  // choice: refuse a wall nearer to an opposed face up to this far behind the best one (the partition's
+  // other side: the near face unbuilt); 0 = off.
+  double max_partition_m = 0.0;
   // Travelled length reset: accepted exterior matches with |n_i . n_j| >= this.
   double parallel_dot = 0.9;
   double initial_length_m = 0.0;  // choice: l starts at 0 at the initial pose (itself a reference)

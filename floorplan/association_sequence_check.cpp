@@ -174,6 +174,7 @@ SequenceCheckResult runAssociationSequenceCheck(const FloorPlan& plan, const Seq
         case AssociationOutcome::AboveCeiling: ++result.above_ceiling; continue;
         case AssociationOutcome::RunnerUpTooClose: ++result.runner_up; continue;
         case AssociationOutcome::SameClassCompetitor: ++result.competitor; continue;
+        case AssociationOutcome::BehindOpposedFace: ++result.behind_opposed; continue;
         case AssociationOutcome::Accepted: break;
       }
       ++result.accepted;

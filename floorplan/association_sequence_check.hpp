@@ -43,7 +43,7 @@ struct SequenceCheckResult {
   int detected = 0;   // confirmed walls handed to the association
   int accepted = 0;
   int correct = 0;    // accepted and matched to the face (or a geometrically equal one) they realize
-  int no_candidate = 0, above_ceiling = 0, runner_up = 0, competitor = 0;
+  int no_candidate = 0, above_ceiling = 0, runner_up = 0, competitor = 0, behind_opposed = 0;
   double travelled_m = 0.0;
   double max_drift_m = 0.0;
   double precision() const { return accepted ? static_cast<double>(correct) / accepted : 1.0; }

@@ -20,3 +20,4 @@ configs:
   isotropic_prior: ../../configs/ablations/isotropic_prior.yaml
   no_drift_gate: ../../configs/ablations/no_drift_gate.yaml
   walls_shipped: ../../configs/ablations/walls_shipped.yaml
+  partition_guard: ../../configs/ablations/partition_guard.yaml

@@ -40,7 +40,7 @@ TEST(AssociationSequenceCheck, MatchesMostVisibleWallsCorrectly) {
   EXPECT_GT(r.travelled_m, 35.0);
   EXPECT_GE(r.precision(), 0.9);
   EXPECT_GE(r.recall(), 0.7);
-  EXPECT_EQ(r.detected, r.accepted + r.no_candidate + r.above_ceiling + r.runner_up + r.competitor);
+  EXPECT_EQ(r.detected, r.accepted + r.no_candidate + r.above_ceiling + r.runner_up + r.competitor + r.behind_opposed);
 }
 
 TEST(AssociationSequenceCheck, HugeDriftWithoutCorrectionLosesMatches) {

@@ -54,6 +54,26 @@ TEST(WallAssociator, OppositeFacingFaceIsPenalizedNotAligned) {
   EXPECT_NEAR(r.candidates.back().delta_theta, M_PI, 1e-9);
 }
 
+TEST(WallAssociator, AWallAtThePartitionsFarFaceIsRefusedWhenAsked) {
+  // A 32 cm partition drawn with faces at y = 0.32 (+y) and y = 0 (-y). Seen from +y with the near face
+  // unbuilt, the camera sees the back of the far one: a +y wall at y = 0.02.
+  const std::vector<WallFace> faces{face(0, WallClass::Interior, {0, 0.32}, {4, 0.32}, {0, 1}),
+                                    face(1, WallClass::Interior, {4, 0}, {0, 0}, {0, -1})};
+  const DetectedWall behind = wall({1, 0.02}, {3, 0.02}, {0, 1});
+  const DetectedWall drifted = wall({1, 0.25}, {3, 0.25}, {0, 1});  // the near face, 7 cm of drift
+  EXPECT_TRUE(WallAssociator(AssociationParams{}, faces).associate(behind, 0.0).accepted());  // off by default
+  AssociationParams params;
+  params.max_partition_m = 0.5;
+  const WallAssociator guarded(params, faces);
+  EXPECT_EQ(guarded.associate(behind, 0.0).outcome, AssociationOutcome::BehindOpposedFace);
+  const AssociationResult near = guarded.associate(drifted, 0.0);
+  ASSERT_TRUE(near.accepted()) << toString(near.outcome);
+  EXPECT_EQ(*near.face_index, 0u);
+  // A face farther behind than the bound is another wall, not this partition's far side.
+  params.max_partition_m = 0.2;
+  EXPECT_TRUE(WallAssociator(params, faces).associate(behind, 0.0).accepted());
+}
+
 TEST(WallAssociator, NearParallelTwinInteriorWallsAreAmbiguous) {
   // Two interior faces facing the same way 25 cm apart (a partition and a facing skin), both overlapping.
   const std::vector<WallFace> faces{face(0, WallClass::Interior, {0, 0}, {4, 0}, {0, 1}),

@@ -16,11 +16,13 @@ std::string seconds(double value) {
   return text;
 }
 
-std::string timeSpan(const std::vector<StampedPose>& poses) {
+std::string timeSpan(double t0, double t1) {
   char text[96];
-  std::snprintf(text, sizeof(text), "%.3f..%.3f s", poses.front().t, poses.back().t);
+  std::snprintf(text, sizeof(text), "%.3f..%.3f s", t0, t1);
   return text;
 }
+
+std::string timeSpan(const std::vector<StampedPose>& poses) { return timeSpan(poses.front().t, poses.back().t); }
 
 std::vector<StampedPose> insideWindow(const std::vector<StampedPose>& reference, const TrajectoryRules& rules,
                                       const std::string& reference_name) {
@@ -31,10 +33,8 @@ std::vector<StampedPose> insideWindow(const std::vector<StampedPose>& reference,
     // From the first to the last frame the run was given (a microsecond for the stamps' rounding).
     if (pose.t >= t0 - 1e-6 && pose.t <= t1 + 1e-6) inside.push_back(pose);
   }
-  if (inside.empty() && !reference.empty()) {
-    char window[96];
-    std::snprintf(window, sizeof(window), "%.3f..%.3f s", t0, t1);
-    throw Error(reference_name, "", "no reference pose inside the run's window " + std::string(window) +
+  if (inside.empty()) {
+    throw Error(reference_name, "", "no reference pose inside the run's window " + timeSpan(t0, t1) +
                                         " (reference spans " + timeSpan(reference) + ")");
   }
   return inside;

@@ -252,15 +252,15 @@ WallEvaluation evaluateWalls(const std::vector<Wall>& ground_truth, const std::v
     ++result.detection.tp;
   }
 
+  const auto planFacesOf = [&](const FaceGroup& wall) {
+    std::vector<WallFace> plan_faces;
+    for (std::size_t f : wall) {
+      if (ground_truth[f].plan_face) plan_faces.push_back(*ground_truth[f].plan_face);
+    }
+    return plan_faces;
+  };
   for (std::size_t k = 0; k < detected.size(); ++k) {
     DetectionOutcome& outcome = result.detections[k];
-    const auto planFacesOf = [&](const FaceGroup& wall) {
-      std::vector<WallFace> plan_faces;
-      for (std::size_t f : wall) {
-        if (ground_truth[f].plan_face) plan_faces.push_back(*ground_truth[f].plan_face);
-      }
-      return plan_faces;
-    };
     if (outcome.detection == DetectionStatus::kTruePositive) {
       outcome.match = judgeMatch(detected[k], planFacesOf(reference[*wall_of[k]]), rules);
     } else if (outcome.detection == DetectionStatus::kFalsePositive) {

@@ -21,3 +21,4 @@ configs:
   no_drift_gate: ../../configs/ablations/no_drift_gate.yaml
   walls_shipped: ../../configs/ablations/walls_shipped.yaml
   partition_guard: ../../configs/ablations/partition_guard.yaml
+  soft_persistence: ../../configs/ablations/soft_persistence.yaml

@@ -12,10 +12,10 @@ modules:
   # the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's write-back problem
   # (docs/walls.md).
   # The cross-camera seeding's band corners are off here (the Hilti rig then starts by the gyro-aided
-  # two-view; the demo rig's seeding needs no corners): with them the four replay clips' plan-frame APE
-  # went from 0.094 to 0.218 m mean (deterministic, benchmarks/results/plan_replays_deterministic.md)
-  # while without the plan it stayed level (0.100 / 0.096 m); how the earlier start hurts the plan's
-  # matches is not understood yet (docs/plan-integration.md).
+  # two-view, metric after 3.9-16.8 s; the demo rig's seeding needs no corners): with them, pooled over a
+  # second of frames, the Hilti rig is metric within 3 s (configs/ablations/band_corners.yaml), but the
+  # 120 s clips came out worse, with the plan (eight runs: 0.139 against 0.114 m APE 2D) and without it
+  # on the three tours seeded at rest (docs/frontend.md, "Pooling over frames").
   - name: slam
     params:
       slam:

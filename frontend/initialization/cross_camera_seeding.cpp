@@ -76,7 +76,22 @@ CrossCameraSeedingParams CrossCameraSeedingParams::fromConfig(const ConfigNode& 
   p.band_corner_min_ncc = node.getInRange<double>("band_corner_min_ncc", p.band_corner_min_ncc, -1.0, 1.0);
   p.seed_log_scale_sigma = node.getInRange<double>("seed_log_scale_sigma", p.seed_log_scale_sigma, 1e-3, 10.0);
   p.after_loss = node.get<bool>("after_loss", p.after_loss);
+  p.pool_window_s = node.getInRange<double>("pool_window_s", p.pool_window_s, 0.0, 60.0);
+  p.pool_merge_px = node.getInRange<double>("pool_merge_px", p.pool_merge_px, 0.0, 100.0);
   return p;
+}
+
+std::vector<BandRange> mergeBandRanges(const std::vector<BandRange>& earlier, const std::vector<BandRange>& fresh,
+                                       double merge_px) {
+  std::vector<BandRange> merged;
+  for (const BandRange& old : earlier) {
+    const bool found_again = std::any_of(fresh.begin(), fresh.end(), [&](const BandRange& f) {
+      return f.camera == old.camera && cv::norm(f.pixel - old.pixel) <= merge_px;
+    });
+    if (!found_again) merged.push_back(old);
+  }
+  merged.insert(merged.end(), fresh.begin(), fresh.end());
+  return merged;
 }
 
 CrossCameraMatches matchAcrossCameras(const CameraFeatures& front, const cv::Mat& front_image, const cv::Mat& back_image,
@@ -202,7 +217,7 @@ CameraFeatures bandCorners(const Rig& rig, int camera, const cv::Mat& image, con
 
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
                                     const SE3& T_world_imu, const CrossCameraSeedingParams& params,
-                                    std::vector<cv::Mat>* band_masks) {
+                                    std::vector<cv::Mat>* band_masks, const std::vector<BandRange>& earlier) {
   const std::size_t front = static_cast<std::size_t>(params.front_camera);
   const std::size_t back = static_cast<std::size_t>(params.back_camera);
   const std::size_t needed = std::max(front, back);
@@ -229,6 +244,7 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
   const CrossCameraMatches from_back = matchAcrossCameras(frame.cameras[back], images[back], images[front], rig, params);
   // Too few: the corners of the band itself, for their ranges only.
   std::vector<CrossCameraMatches> from_corners;
+  std::vector<CameraFeatures> corner_features;
   const std::size_t feature_matches = from_front.matches.size() + from_back.matches.size();
   if (params.band_corners > 0 && feature_matches < static_cast<std::size_t>(params.min_matches)) {
     std::vector<cv::Mat> own_masks;
@@ -237,22 +253,28 @@ SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::
     CrossCameraSeedingParams corner_params = params;
     corner_params.min_ncc = params.band_corner_min_ncc;
     for (const auto& [self, other] : {std::pair{front, back}, std::pair{back, front}}) {
-      const CameraFeatures corners = bandCorners(rig, static_cast<int>(self), images[self], masks.at(self), params);
-      from_corners.push_back(matchAcrossCameras(corners, images[self], images[other], rig, corner_params));
+      corner_features.push_back(bandCorners(rig, static_cast<int>(self), images[self], masks.at(self), params));
+      from_corners.push_back(matchAcrossCameras(corner_features.back(), images[self], images[other], rig, corner_params));
       result.corner_matches += from_corners.back().matches.size();
     }
   }
+  const auto collect = [&](const CrossCameraMatches& found, const CameraFeatures& searched) {
+    for (const CrossCameraMatch& m : found.matches) {
+      result.ranges.push_back({searched.camera, searched.keypoints[static_cast<std::size_t>(m.front)].pt, m.range_m, frame.t});
+    }
+    result.band_features += found.band_features;
+  };
+  collect(from_front, frame.cameras[front]);
+  collect(from_back, frame.cameras[back]);
+  for (std::size_t i = 0; i < from_corners.size(); ++i) collect(from_corners[i], corner_features[i]);
+  const std::vector<BandRange> pooled = mergeBandRanges(earlier, result.ranges, params.pool_merge_px);
   std::vector<double> ranges;
-  std::vector<const CrossCameraMatches*> all{&from_front, &from_back};
-  for (const CrossCameraMatches& found : from_corners) all.push_back(&found);
-  for (const CrossCameraMatches* found : all) {
-    for (const CrossCameraMatch& m : found->matches) ranges.push_back(m.range_m);
-    result.band_features += found->band_features;
-  }
+  for (const BandRange& r : pooled) ranges.push_back(r.range_m);
   result.matches = ranges.size();
+  result.pooled = pooled.size() - result.ranges.size();
   if (ranges.size() < static_cast<std::size_t>(params.min_matches)) {
-    result.failure = std::to_string(ranges.size()) + " cross-camera matches of " + std::to_string(result.band_features) +
-                     " features in the shared band";
+    result.failure = std::to_string(ranges.size()) + " cross-camera matches (" + std::to_string(result.pooled) +
+                     " of earlier frames) of " + std::to_string(result.band_features) + " features in the shared band";
     if (!ranges.empty()) result.failure += " (median range " + std::to_string(upperMedian(ranges)) + " m)";
     return result;
   }

@@ -65,11 +65,20 @@ struct CrossCameraSeedingParams {
   // two-view has parallax at once and the merge brings the lost map's metric frame back (demo_dark:
   // APE 3D 0.21 m seeded against 0.03 m on seed 1).
   bool after_loss = false;
+  // Ours: ranges measured in the frames of the last `pool_window_s` before a failed attempt join the
+  // next attempt's (a corner found again within `pool_merge_px` of the same camera counts once, at its
+  // newest range). On the Hilti rig's band a frame's own corners often fall just short of min_matches
+  // (7-9 of 10 on some renders of a start at rest or turning in place, where the gyro-aided two-view then
+  // waited 9-11 s for parallax); image noise lets other corners pass the NCC test in the next frames.
+  // The band looks sideways of the cameras' axes, so a second of motion changes its ranges little; the
+  // seed is a prior to the IMU anyway (seed_log_scale_sigma). 0: each frame on its own.
+  double pool_window_s = 1.0;
+  double pool_merge_px = 2.0;
 
   // Keys: front_camera, back_camera, min_depth_m, max_depth_m, depth_hypotheses, patch_radius_px,
   // min_patch_stddev, min_ncc, min_ncc_margin, peak_separation_px, min_matches, band_corners,
   // band_corner_quality, band_corner_min_distance_px, band_corner_min_ncc, seed_log_scale_sigma,
-  // after_loss; all optional.
+  // after_loss, pool_window_s, pool_merge_px; all optional.
   static CrossCameraSeedingParams fromConfig(const ConfigNode& node);
 };
 
@@ -99,11 +108,27 @@ std::vector<cv::Mat> sharedBandMasks(const Rig& rig, const CrossCameraSeedingPar
 CameraFeatures bandCorners(const Rig& rig, int camera, const cv::Mat& image, const cv::Mat& band_mask,
                            const CrossCameraSeedingParams& params);
 
+// A range measured across the cameras: the searching camera, the feature's or corner's pixel there,
+// and the frame's time.
+struct BandRange {
+  int camera = 0;
+  cv::Point2f pixel;
+  double range_m = 0.0;
+  double t = 0.0;
+};
+
+// `earlier` without the ranges within `merge_px` of a `fresh` one of the same camera (the same corner
+// found again), then `fresh`.
+std::vector<BandRange> mergeBandRanges(const std::vector<BandRange>& earlier, const std::vector<BandRange>& fresh,
+                                       double merge_px);
+
 struct SeededMapResult {
   bool success = false;
   std::string failure;
   KeyFrameId keyframe = 0;
-  std::size_t matches = 0;         // of ORB features and band corners
+  std::size_t matches = 0;         // of ORB features and band corners, the pooled earlier ones included
+  std::size_t pooled = 0;          // of `matches`: ranges of earlier frames
+  std::vector<BandRange> ranges;   // this frame's own, also on failure (for the caller's pool)
   std::size_t corner_matches = 0;  // of band corners
   std::size_t band_features = 0;   // ORB features and corners in the band
   std::size_t points = 0;
@@ -114,10 +139,11 @@ struct SeededMapResult {
 // One keyframe at `T_world_imu` holding the matched points at their range and every other feature at
 // the median range. `images`: the frame's grey images, index = rig camera. `band_masks`: a cache of
 // sharedBandMasks for a caller that seeds more than once, filled the first time the band's corners
-// are searched (null: computed each time they are). On failure (fewer than min_matches, or fewer
-// features than that to place) the map is left unchanged.
+// are searched (null: computed each time they are). `earlier`: ranges of the caller's earlier frames
+// (pool_window_s), merged with this frame's into the count and the median. On failure (fewer than
+// min_matches, or fewer features than that to place) the map is left unchanged.
 SeededMapResult seedMapFromOneFrame(Map& map, const RigFrame& frame, const std::vector<cv::Mat>& images, const Rig& rig,
                                     const SE3& T_world_imu, const CrossCameraSeedingParams& params,
-                                    std::vector<cv::Mat>* band_masks = nullptr);
+                                    std::vector<cv::Mat>* band_masks = nullptr, const std::vector<BandRange>& earlier = {});
 
 }  // namespace mvp

@@ -256,11 +256,13 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
   std::vector<cv::Mat> grey;
   for (const cv::Mat& image : images) grey.push_back(image.empty() ? image : grayscale(image));
   Map& map = atlas_.activeMap();
+  std::erase_if(seed_pool_, [&](const BandRange& r) { return r.t < frame.t - params_.seeding.pool_window_s; });
   SeededMapResult result;
   {
     const std::unique_lock lock(map.mutex());
-    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding, &seed_band_masks_);
+    result = seedMapFromOneFrame(map, frame, grey, rig_, levelledPose(frame.t), params_.seeding, &seed_band_masks_, seed_pool_);
   }
+  seed_pool_ = result.success ? std::vector<BandRange>{} : mergeBandRanges(seed_pool_, result.ranges, params_.seeding.pool_merge_px);
   // The most seen over the attempts: how far from seeding a rig whose band is too thin came.
   counters_.seed_band_features = std::max(counters_.seed_band_features, result.band_features);
   counters_.seed_matches = std::max(counters_.seed_matches, result.matches);
@@ -269,12 +271,14 @@ bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const
     spdlog::trace("no seeding at t={:.2f} s: {}", frame.t, result.failure);
     return false;
   }
-  spdlog::debug("map seeded at t={:.2f} s: {} cross-camera matches ({} of band corners) of {} band features, median range "
-                "{:.2f} m, {} points",
-                frame.t, result.matches, result.corner_matches, result.band_features, result.median_range_m, result.points);
+  spdlog::debug("map seeded at t={:.2f} s: {} cross-camera matches ({} of band corners, {} of earlier frames) of {} band "
+                "features, median range {:.2f} m, {} points",
+                frame.t, result.matches, result.corner_matches, result.pooled, result.band_features, result.median_range_m,
+                result.points);
   if (counters_.initializer.empty()) counters_.initializer = "cross_camera_seed";
   ++counters_.seeded_maps;
   counters_.seed_median_range_m = result.median_range_m;
+  counters_.seed_pooled_matches = result.pooled;
   scale_from_seed_ = true;
   seed_unmeasured_ = {result.unmeasured.begin(), result.unmeasured.end()};
   init_reference_.reset();
@@ -981,6 +985,7 @@ void VisualInertialSlam::resetMap() {
   scale_from_seed_ = false;
   seed_scale_unconfirmed_ = false;
   seed_unmeasured_.clear();
+  seed_pool_.clear();
   last_scale_check_t_ = -1e18;
   ++counters_.map_resets;
 }
@@ -1102,6 +1107,7 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"seeded_maps", counters_.seeded_maps},
           {"seed_matches", counters_.seed_matches},
           {"seed_corner_matches", counters_.seed_corner_matches},
+          {"seed_pooled_matches", counters_.seed_pooled_matches},
           {"seed_band_features", counters_.seed_band_features},
           {"seed_median_range_m", counters_.seed_median_range_m},
           {"seed_scale_correction", counters_.seed_scale_correction},

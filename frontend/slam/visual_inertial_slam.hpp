@@ -336,6 +336,7 @@ class VisualInertialSlam {
   std::unordered_set<MapPointId> seed_unmeasured_;
   // Where the seeding cameras' views overlap (sharedBandMasks), from the first search of band corners on.
   std::vector<cv::Mat> seed_band_masks_;
+  std::vector<BandRange> seed_pool_;  // ranges of the failed attempts of the last pool_window_s
 
   // Loop closing: the detector (and its database) is local mapping's; the pending correction passes to
   // tracking's thread under loop_mutex_, which guards the loop edges and the earlier maps too.
@@ -383,6 +384,7 @@ class VisualInertialSlam {
     std::string initializer;  // the strategy that built the first map
     std::size_t seeding_attempts = 0, seeded_maps = 0, seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
     std::size_t seed_points_dropped = 0;
+    std::size_t seed_pooled_matches = 0;  // of the seed that built the map: ranges of earlier frames
     double seed_median_range_m = 0.0, seed_scale_correction = 0.0;
   } counters_;
 };

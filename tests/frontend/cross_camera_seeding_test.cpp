@@ -193,6 +193,45 @@ TEST(CrossCameraSeeding, TheBandsOwnCornersSeedWhereTheFrameHasNoFeatureInIt) {
   EXPECT_TRUE(untouched.keyFrames().empty());
 }
 
+TEST(CrossCameraSeeding, AFrameShortOfMatchesSeedsWithTheRangesOfEarlierFrames) {
+  const Scene scene(true);
+  Map alone(0);
+  CrossCameraSeedingParams params;
+  params.band_corners = 0;  // the frame's features only: a higher min_matches would search corners too
+  const std::size_t own = seedMapFromOneFrame(alone, scene.frame, scene.images, scene.rig, SE3(), params).ranges.size();
+  ASSERT_GT(own, 10u);
+  params.min_matches = static_cast<int>(own) + 5;
+  Map map(0);
+  const SeededMapResult short_alone = seedMapFromOneFrame(map, scene.frame, scene.images, scene.rig, SE3(), params);
+  EXPECT_FALSE(short_alone.success);
+  ASSERT_EQ(short_alone.ranges.size(), own);  // the caller pools them
+  EXPECT_TRUE(map.keyFrames().empty());
+
+  // Five corners of an earlier frame the current one did not find, and one it found again (its stale
+  // range must give way to the fresh one).
+  std::vector<BandRange> earlier;
+  for (int i = 0; i < 5; ++i) earlier.push_back({1, cv::Point2f(20.0f * static_cast<float>(i), 1.0f), kSphereRadius, 0.9});
+  const BandRange& again = short_alone.ranges.front();
+  earlier.push_back({again.camera, again.pixel + cv::Point2f(1.0f, 0.0f), 50.0, 0.9});
+  const SeededMapResult pooled = seedMapFromOneFrame(map, scene.frame, scene.images, scene.rig, SE3(), params, nullptr, earlier);
+  ASSERT_TRUE(pooled.success) << pooled.failure;
+  EXPECT_EQ(pooled.pooled, 5u);
+  EXPECT_EQ(pooled.matches, own + 5);
+  EXPECT_NEAR(pooled.median_range_m, kSphereRadius, 0.1 * kSphereRadius);
+  EXPECT_EQ(pooled.points - pooled.unmeasured.size(), pooled.ranges.size());  // only this frame's features are placed
+}
+
+TEST(CrossCameraSeeding, MergedRangesKeepOneEntryPerCornerAndCamera) {
+  const std::vector<BandRange> earlier{{0, {10.0f, 10.0f}, 1.0, 0.0}, {1, {10.0f, 10.0f}, 1.5, 0.0}, {0, {40.0f, 10.0f}, 3.0, 0.0}};
+  const std::vector<BandRange> fresh{{0, {11.5f, 10.0f}, 2.0, 0.1}};
+  const std::vector<BandRange> merged = mergeBandRanges(earlier, fresh, 2.0);
+  ASSERT_EQ(merged.size(), 3u);  // camera 0's corner at (10, 10) found again; camera 1's is another corner
+  EXPECT_DOUBLE_EQ(merged[0].range_m, 1.5);
+  EXPECT_DOUBLE_EQ(merged[1].range_m, 3.0);
+  EXPECT_DOUBLE_EQ(merged[2].range_m, 2.0);
+  EXPECT_EQ(mergeBandRanges(earlier, fresh, 1.0).size(), 4u);
+}
+
 TEST(CrossCameraSeeding, AFlatSceneSeedsNothingAndLeavesTheMapAlone) {
   const Scene scene(false);
   Map map(0);
@@ -206,13 +245,16 @@ TEST(CrossCameraSeeding, AFlatSceneSeedsNothingAndLeavesTheMapAlone) {
 TEST(CrossCameraSeeding, ConfigAndBadInput) {
   const CrossCameraSeedingParams p = CrossCameraSeedingParams::fromConfig(
       Config::fromString("{min_depth_m: 0.5, depth_hypotheses: 32, after_loss: true, band_corners: 40, "
-                         "band_corner_min_ncc: 0.8}",
+                         "band_corner_min_ncc: 0.8, pool_window_s: 0.5, pool_merge_px: 3}",
                          "t.yaml").root());
   EXPECT_DOUBLE_EQ(p.min_depth_m, 0.5);
   EXPECT_EQ(p.band_corners, 40);
   EXPECT_DOUBLE_EQ(p.band_corner_min_ncc, 0.8);
   EXPECT_EQ(p.depth_hypotheses, 32);
   EXPECT_TRUE(p.after_loss);
+  EXPECT_DOUBLE_EQ(p.pool_window_s, 0.5);
+  EXPECT_DOUBLE_EQ(p.pool_merge_px, 3.0);
+  EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{pool_window_s: -1}", "t.yaml").root()), Error);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{back_camera: 0}", "t.yaml").root()), Error);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{min_depth_m: 5, max_depth_m: 2}", "t.yaml").root()),
                Error);

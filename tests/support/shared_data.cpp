@@ -2,10 +2,51 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace mvp::test {
+namespace {
+
+// Removes a passed test's scratch folders when it ends: the end-to-end tests render hundreds of MB of
+// images each, and a suite that keeps them all fills a CI machine's disk. A failed test keeps its folder
+// for a look, and MVP_KEEP_TEST_SCRATCH=1 keeps every folder.
+class ScratchCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  void add(const std::string& test, const fs::path& dir) { dirs_[test].push_back(dir); }
+
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    const std::string test = std::string(info.test_suite_name()) + "." + info.name();
+    const auto it = dirs_.find(test);
+    if (it == dirs_.end()) return;
+    if (info.result() != nullptr && info.result()->Passed()) {
+      std::error_code ec;
+      for (const fs::path& dir : it->second) fs::remove_all(dir, ec);
+    }
+    dirs_.erase(it);
+  }
+
+ private:
+  std::map<std::string, std::vector<fs::path>> dirs_;
+};
+
+ScratchCleaner* scratchCleaner() {
+  static ScratchCleaner* cleaner = [] {
+    auto* created = new ScratchCleaner;  // owned by gtest's listener list from here on
+    ::testing::UnitTest::GetInstance()->listeners().Append(created);
+    return created;
+  }();
+  return cleaner;
+}
+
+bool keepScratch() {
+  const char* keep = std::getenv("MVP_KEEP_TEST_SCRATCH");
+  return keep != nullptr && std::string(keep) == "1";
+}
+
+}  // namespace
 
 std::string sharedDataPath(const std::string& relative) {
   const char* env = std::getenv("MVP_SHARED_DATA");
@@ -18,13 +59,15 @@ std::string sharedDataPath(const std::string& relative) {
 
 std::string scratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "";
+  std::string name = info ? test : "scratch";
   for (char& c : name) {
     if (c == '/') c = '_';
   }
   const fs::path dir = fs::path(MVP_BINARY_DIR) / "test_scratch" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
+  if (info != nullptr && !keepScratch()) scratchCleaner()->add(test, dir);
   return dir.string();
 }
 

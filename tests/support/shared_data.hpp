@@ -11,7 +11,8 @@ namespace mvp::test {
 // $MVP_SHARED_DATA when set). Empty when the file or folder does not exist.
 std::string sharedDataPath(const std::string& relative);
 
-// A fresh, empty scratch folder under the build tree, unique per test.
+// A fresh, empty scratch folder under the build tree, unique per test. It is removed when the test
+// passes (kept when it fails, or when MVP_KEEP_TEST_SCRATCH=1).
 std::string scratchDir();
 
 }  // namespace mvp::test

@@ -10,26 +10,32 @@ namespace fs = std::filesystem;
 namespace mvp::test {
 namespace {
 
-// Removes a passed test's scratch folders when it ends: the end-to-end tests render hundreds of MB of
-// images each, and a suite that keeps them all fills a CI machine's disk. A failed test keeps its folder
-// for a look, and MVP_KEEP_TEST_SCRATCH=1 keeps every folder.
+// Removes the scratch folders of the passed tests when the test program ends: the end-to-end tests
+// render hundreds of MB of images each, and a suite that keeps them all fills a CI machine's disk. (At
+// the program's end, not the test's: a dataset rendered once per program lives in the scratch folder of
+// the test that first asked for it.) A failed test keeps its folder for a look, and
+// MVP_KEEP_TEST_SCRATCH=1 keeps every folder.
 class ScratchCleaner : public ::testing::EmptyTestEventListener {
  public:
   void add(const std::string& test, const fs::path& dir) { dirs_[test].push_back(dir); }
 
   void OnTestEnd(const ::testing::TestInfo& info) override {
-    const std::string test = std::string(info.test_suite_name()) + "." + info.name();
-    const auto it = dirs_.find(test);
+    const auto it = dirs_.find(std::string(info.test_suite_name()) + "." + info.name());
     if (it == dirs_.end()) return;
     if (info.result() != nullptr && info.result()->Passed()) {
-      std::error_code ec;
-      for (const fs::path& dir : it->second) fs::remove_all(dir, ec);
+      passed_.insert(passed_.end(), it->second.begin(), it->second.end());
     }
     dirs_.erase(it);
   }
 
+  void OnTestProgramEnd(const ::testing::UnitTest& /*unit_test*/) override {
+    std::error_code ec;
+    for (const fs::path& dir : passed_) fs::remove_all(dir, ec);
+  }
+
  private:
   std::map<std::string, std::vector<fs::path>> dirs_;
+  std::vector<fs::path> passed_;
 };
 
 ScratchCleaner* scratchCleaner() {

@@ -11,8 +11,8 @@ namespace mvp::test {
 // $MVP_SHARED_DATA when set). Empty when the file or folder does not exist.
 std::string sharedDataPath(const std::string& relative);
 
-// A fresh, empty scratch folder under the build tree, unique per test. It is removed when the test
-// passes (kept when it fails, or when MVP_KEEP_TEST_SCRATCH=1).
+// A fresh, empty scratch folder under the build tree, unique per test. It is removed at the end of the
+// test program when its test passed (kept when it failed, or when MVP_KEEP_TEST_SCRATCH=1).
 std::string scratchDir();
 
 }  // namespace mvp::test

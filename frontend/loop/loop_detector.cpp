@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -90,6 +91,25 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   if (!database_.contains(keyframe) || !map.hasKeyFrame(keyframe)) return std::nullopt;
   ++counts_.queries;
   const KeyFrame& query = map.keyFrame(keyframe);
+  if (const std::optional<Unconfirmed> pending = std::exchange(unconfirmed_, std::nullopt);
+      pending && query.previous == pending->query) {
+    const Map* loop_map = pending->map == map.id() ? &map : nullptr;
+    for (const Map* m : earlier) {
+      if (m->id() == pending->map) loop_map = m;
+    }
+    std::set<KeyFrameId> region = pending->region;
+    if (loop_map) std::erase_if(region, [&](KeyFrameId id) { return !loop_map->hasKeyFrame(id); });  // culled since
+    std::size_t inliers = 0;
+    const std::optional<SE3> by_loop =
+        loop_map && !region.empty() ? verify(*loop_map, query, regionPoints(*loop_map, region), rig, tracking, &inliers)
+                                    : std::nullopt;
+    const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
+    if (by_loop && plausible(difference, query.T_world_imu.translation(), loop_map == &map) &&
+        agree(pending->difference, difference, by_loop->translation())) {
+      ++counts_.verified;
+      return DetectedLoop{keyframe, pending->candidate, pending->map, pending->score, inliers, *by_loop};
+    }
+  }
   const BowVector& words = database_.bow(keyframe);
   std::set<KeyFrameId> neighbourhood{keyframe};
   double bar = 1.0;
@@ -165,14 +185,16 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
             ? verify(loop_map, map.keyFrame(*query.previous), region, rig, tracking, &earlier_inliers)
             : std::nullopt;
     if (!earlier_by_loop) {
-      traceRefusal(fmt::format("; the keyframe before: {} inliers, no pose", earlier_inliers));
+      traceRefusal(fmt::format("; the keyframe before: {} inliers, no pose (the keyframe after may confirm it)",
+                               earlier_inliers));
       ++counts_.refused_consistency;
+      if (!unconfirmed_) unconfirmed_ = Unconfirmed{keyframe, candidate.keyframe, loop_map.id(), candidate.score, keyframes, difference};
       continue;
     }
     const SE3 earlier_difference = *earlier_by_loop * map.keyFrame(*query.previous).T_world_imu.inverse();
-    const SE3 between = earlier_difference * difference.inverse();
-    const double yaw_apart = degrees(std::abs(Pose4Dof::fromSE3(between).yaw));
-    if (yaw_apart > params_.consistency_deg || shiftAt(between, by_loop->translation()) > params_.consistency_m) {
+    if (!agree(earlier_difference, difference, by_loop->translation())) {
+      const SE3 between = earlier_difference * difference.inverse();
+      const double yaw_apart = degrees(std::abs(Pose4Dof::fromSE3(between).yaw));
       traceRefusal(fmt::format("; the keyframe before disagrees by {:.2f} m and {:.2f} deg",
                                shiftAt(between, by_loop->translation()), yaw_apart));
       ++counts_.refused_consistency;
@@ -196,6 +218,12 @@ std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, c
     return std::nullopt;
   }
   return result.tracked.T_world_imu;
+}
+
+bool LoopDetector::agree(const SE3& earlier, const SE3& later, const Eigen::Vector3d& position) const {
+  const SE3 between = earlier * later.inverse();
+  return degrees(std::abs(Pose4Dof::fromSE3(between).yaw)) <= params_.consistency_deg &&
+         shiftAt(between, position) <= params_.consistency_m;
 }
 
 bool LoopDetector::plausible(const SE3& difference, const Eigen::Vector3d& position, bool bounded) const {

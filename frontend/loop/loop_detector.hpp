@@ -106,6 +106,20 @@ class LoopDetector {
     int count = 0;
   };
   std::vector<ConsistentGroup> groups_;  // the last query's candidate regions
+  // A place the query verified where the keyframe before it found no pose: the keyframe after it may
+  // confirm it instead (once it tracks the old points it is covisible with the place, which then is no
+  // candidate any more).
+  struct Unconfirmed {
+    KeyFrameId query = 0;
+    KeyFrameId candidate = 0;
+    MapId map = 0;
+    double score = 0.0;
+    std::set<KeyFrameId> region;
+    SE3 difference;
+  };
+  std::optional<Unconfirmed> unconfirmed_;
+  // Whether two verified differences (by_loop * T_world_imu^-1) of consecutive keyframes agree.
+  bool agree(const SE3& earlier, const SE3& later, const Eigen::Vector3d& position) const;
   LoopDetectionCounts counts_;
 };
 

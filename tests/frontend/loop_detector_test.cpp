@@ -124,6 +124,32 @@ TEST(LoopDetector, WaitsForConsistentQueries) {
   EXPECT_TRUE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
 }
 
+// The keyframe before the revisit finds no pose (its features gone): the revisit waits, and the keyframe
+// after it confirms the place directly, without a query of its own (in a map it is covisible with the
+// place by then, which is then no candidate).
+TEST(LoopDetector, TheKeyFrameAfterConfirmsWhatTheOneBeforeCouldNot) {
+  RevisitedPlace s;
+  for (CameraFeatures& camera : s.map.keyFrame(s.ids[2]).cameras) camera = CameraFeatures{};
+  LoopDetector detector(s.vocabulary(), immediate());
+  for (const KeyFrameId id : s.ids) detector.add(s.map.keyFrame(id));
+  EXPECT_FALSE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
+  EXPECT_GE(detector.counts().refused_consistency, 1u);
+  const std::size_t verifications = detector.counts().verifications;
+  KeyFrame after = s.map.keyFrame(s.ids[3]);  // the same view half a second later
+  after.t = 30.5;
+  after.previous = s.ids[3];
+  after.points.clear();
+  const KeyFrameId id = s.map.addKeyFrame(after);
+  detector.add(s.map.keyFrame(id));
+  const std::optional<DetectedLoop> loop = detector.detect(s.map, id, {}, s.rig, {});
+  ASSERT_TRUE(loop);
+  EXPECT_EQ(detector.counts().verifications, verifications) << "confirmed as the waiting place, not a candidate";
+  EXPECT_EQ(loop->current, id);
+  EXPECT_TRUE(loop->loop == s.ids[0] || loop->loop == s.ids[1]);
+  EXPECT_LT((loop->T_world_current_by_loop.translation() - s.truth[3].translation()).norm(), 0.02);
+  EXPECT_EQ(detector.counts().verified, 1u);
+}
+
 TEST(LoopDetector, LeavesRecentKeyFramesAndImplausibleDifferencesAlone) {
   RevisitedPlace s;
   LoopDetectionParams recent = immediate();

@@ -11,16 +11,13 @@ modules:
   # short sequence were all right, yet the write-back left the plan-frame APE 2 cm worse than without
   # the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's write-back problem
   # (docs/walls.md).
-  # The cross-camera seeding's band corners are off here (the Hilti rig then starts by the gyro-aided
-  # two-view, metric after 3.9-16.8 s; the demo rig's seeding needs no corners): with them, pooled over a
-  # second of frames, the Hilti rig is metric within 3 s (configs/ablations/band_corners.yaml), but the
-  # 120 s clips came out worse, with the plan (eight runs: 0.139 against 0.114 m APE 2D) and without it
-  # on the three tours seeded at rest (docs/frontend.md, "Pooling over frames").
+  # The cross-camera seeding runs with its band corners (the Hilti rig's thin band holds no ORB
+  # keypoint), only while the rig stands or turns (seeding.max_accel_stddev): metric scale within 3 s
+  # on all 18 runs of the Hilti-rig table; configs/ablations/no_band_corners.yaml turns the corners off.
   - name: slam
     params:
       slam:
         map_view_radius_m: 0.0
-        initializer: {seeding: {band_corners: 0}}
   - name: walls
     params:
       labels: {carry_over_fused: false, withholding: true}

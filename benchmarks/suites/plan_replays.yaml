@@ -22,4 +22,4 @@ configs:
   walls_shipped: ../../configs/ablations/walls_shipped.yaml
   partition_guard: ../../configs/ablations/partition_guard.yaml
   soft_persistence: ../../configs/ablations/soft_persistence.yaml
-  band_corners: ../../configs/ablations/band_corners.yaml
+  no_band_corners: ../../configs/ablations/no_band_corners.yaml

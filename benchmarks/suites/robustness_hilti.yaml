@@ -3,8 +3,8 @@
 # tour starting with a full turn in place), upper floors (the replays of the real floor_1-2025-05-05 and
 # floor_2-2025-10-28 trajectories), underground (the floor_UG1 tour, at rest first and turning first).
 # 3 seeds, the first 30 s of each (the initialization's part; a 30 s clip renders in about 4 minutes),
-# the full pipeline against the reduced one (standard initialization, no merging), and the full one with
-# the seeding's band corners on (configs/full.yaml has them off). The fault injection
+# the full pipeline against the reduced one (standard initialization, no merging), and the full one
+# without the seeding's band corners (on the Hilti rig it then never seeds). The fault injection
 # (a loss the reduced pipeline does not recover from) is on the built-in site: benchmarks/suites/robustness.yaml.
 # Needs ../shared/data.
 #   build/bin/mvp_slam ablate --suite benchmarks/suites/robustness_hilti.yaml --out build/ablate-robustness-hilti
@@ -21,4 +21,4 @@ duration_s: 30.0
 configs:
   - ../../configs/full.yaml
   - ../../configs/ablations/reduced_init.yaml
-  - ../../configs/ablations/band_corners.yaml
+  - ../../configs/ablations/no_band_corners.yaml

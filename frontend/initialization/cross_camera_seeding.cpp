@@ -78,6 +78,8 @@ CrossCameraSeedingParams CrossCameraSeedingParams::fromConfig(const ConfigNode& 
   p.after_loss = node.get<bool>("after_loss", p.after_loss);
   p.pool_window_s = node.getInRange<double>("pool_window_s", p.pool_window_s, 0.0, 60.0);
   p.pool_merge_px = node.getInRange<double>("pool_merge_px", p.pool_merge_px, 0.0, 100.0);
+  p.max_accel_stddev = node.getInRange<double>("max_accel_stddev", p.max_accel_stddev, 0.0, 100.0);
+  p.still_window_s = node.getInRange<double>("still_window_s", p.still_window_s, 0.01, 10.0);
   return p;
 }
 

@@ -74,11 +74,19 @@ struct CrossCameraSeedingParams {
   // seed is a prior to the IMU anyway (seed_log_scale_sigma). 0: each frame on its own.
   double pool_window_s = 1.0;
   double pool_merge_px = 2.0;
+  // Ours: seed only while the rig stands or turns in place: the standard deviation of the
+  // accelerometer's magnitude over the last `still_window_s` at most `max_accel_stddev` (m/s^2; at rest
+  // or turning 0.08-0.09 on the simulated Hilti rig, walking 0.3-1.1). Walking, the points guessed at
+  // the median range pull the poses until the IMU measures the scale (its first scale came out
+  // 0.29-1.58 times the seed's on the walking replays, 0.82-1.08 from rest or a turn), while the
+  // gyro-aided two-view has parallax within frames. 0: seed in motion too.
+  double max_accel_stddev = 0.3;
+  double still_window_s = 0.3;
 
   // Keys: front_camera, back_camera, min_depth_m, max_depth_m, depth_hypotheses, patch_radius_px,
   // min_patch_stddev, min_ncc, min_ncc_margin, peak_separation_px, min_matches, band_corners,
   // band_corner_quality, band_corner_min_distance_px, band_corner_min_ncc, seed_log_scale_sigma,
-  // after_loss, pool_window_s, pool_merge_px; all optional.
+  // after_loss, pool_window_s, pool_merge_px, max_accel_stddev, still_window_s; all optional.
   static CrossCameraSeedingParams fromConfig(const ConfigNode& node);
 };
 

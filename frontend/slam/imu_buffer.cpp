@@ -78,6 +78,21 @@ bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector
   return true;
 }
 
+std::optional<double> ImuBuffer::specificForceSpread(double t0, double t1) const {
+  const std::shared_lock lock(mutex_);
+  std::vector<double> magnitudes;
+  for (const ImuSample& s : samples_) {
+    if (s.t >= t0 && s.t <= t1) magnitudes.push_back(s.accel.norm());
+  }
+  if (magnitudes.size() < 2) return std::nullopt;
+  double mean = 0.0;
+  for (const double f : magnitudes) mean += f;
+  mean /= static_cast<double>(magnitudes.size());
+  double sum_sq = 0.0;
+  for (const double f : magnitudes) sum_sq += (f - mean) * (f - mean);
+  return std::sqrt(sum_sq / static_cast<double>(magnitudes.size() - 1));
+}
+
 bool ImuBuffer::atRest(double t0, double t1, const ImuBias& bias, const PreintegrationParams& noise) const {
   constexpr int kMinSamples = 20;
   constexpr double kNoiseFactor = 1.5, kMaxRate = 0.05, kMaxForceOffGravity = 0.1;

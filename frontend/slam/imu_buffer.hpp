@@ -31,6 +31,9 @@ class ImuBuffer {
                                                  const PreintegrationParams& params) const;
   // Mean specific force and angular rate over [t0, t1] (a level and bias guess at rest).
   bool mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector3d* gyro) const;
+  // Standard deviation of the specific force's magnitude over [t0, t1] (walking shakes it, standing and
+  // turning in place hardly); nullopt with fewer than two samples there.
+  std::optional<double> specificForceSpread(double t0, double t1) const;
   // Whether the IMU stood still over [t0, t1]: every axis of gyro and accelerometer varies no more than
   // 1.5x its white noise at the sample rate (the noise densities of `noise`), the mean rate is within
   // 0.05 rad/s of the gyro bias and the mean specific force within 0.1 m/s^2 of gravity. A handheld

@@ -252,6 +252,16 @@ void VisualInertialSlam::initializeMap(std::size_t index, RigFrame frame, const 
 }
 
 bool VisualInertialSlam::seedMap(std::size_t index, const RigFrame& frame, const std::vector<cv::Mat>& images) {
+  if (params_.seeding.max_accel_stddev > 0.0) {
+    // Until the IMU covers the window, whether the rig walks is not known: the first frames wait.
+    const double t0 = frame.t - params_.seeding.still_window_s;
+    if (!imu_.covers(t0, frame.t)) return false;
+    const std::optional<double> spread = imu_.specificForceSpread(t0, frame.t);
+    if (!spread || *spread > params_.seeding.max_accel_stddev) {
+      ++counters_.seeding_skipped_moving;
+      return false;
+    }
+  }
   ++counters_.seeding_attempts;
   std::vector<cv::Mat> grey;
   for (const cv::Mat& image : images) grey.push_back(image.empty() ? image : grayscale(image));
@@ -630,7 +640,10 @@ bool VisualInertialSlam::needKeyFrame(double t, std::size_t inliers) const {
     const std::lock_guard lock(queue_mutex_);
     if (queue_.size() > 1) return false;
   }
-  return since >= params_.keyframe_max_interval_s ||
+  const double max_interval = inertial_initialized_ || params_.keyframe_interval_before_imu_s <= 0.0
+                                  ? params_.keyframe_max_interval_s
+                                  : params_.keyframe_interval_before_imu_s;
+  return since >= max_interval ||
          static_cast<double>(inliers) < params_.keyframe_tracked_ratio * static_cast<double>(last_keyframe_tracked_);
 }
 
@@ -1104,6 +1117,7 @@ nlohmann::json VisualInertialSlam::statistics() const {
                                                ? nlohmann::json(*observed_scale_t_ - *first_frame_t_)
                                                : nlohmann::json(nullptr)},
           {"seeding_attempts", counters_.seeding_attempts},
+          {"seeding_skipped_moving", counters_.seeding_skipped_moving},
           {"seeded_maps", counters_.seeded_maps},
           {"seed_matches", counters_.seed_matches},
           {"seed_corner_matches", counters_.seed_corner_matches},

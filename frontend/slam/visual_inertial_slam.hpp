@@ -9,7 +9,7 @@
 // last keyframe) from a predicted pose: gyro rotation and constant velocity until the IMU is
 // initialized, IMU preintegration from the last keyframe after. A keyframe is made when the tracked
 // points fall below `keyframe_tracked_ratio` of the last keyframe's or `keyframe_max_interval_s` has
-// passed; local mapping then triangulates new points per camera with its covisible neighbours, culls
+// passed (`keyframe_interval_before_imu_s` until the IMU is initialized); local mapping then triangulates new points per camera with its covisible neighbours, culls
 // points that tracking rarely finds, fuses duplicated points with the neighbours (across cameras too),
 // runs local BA (visual before the IMU is initialized, inertial after) and culls redundant keyframes.
 // The IMU is initialized once the map spans `inertial_init_after_s` (scale, gravity, biases, then a
@@ -89,6 +89,11 @@ struct VisualInertialSlamParams {
   // would always meet (a keyframe per frame).
   double keyframe_min_interval_s = 0.1;
   double keyframe_tracked_ratio = 0.9;    // ORB-SLAM3 thRefRatio (monocular)
+  // Before the IMU initialization a keyframe at least this often: ORB-SLAM3 (inertial) makes one every
+  // 0.25 s then, so the initialization has its 10 keyframes soon after its 2 s. ORB-SLAM3 makes them on
+  // time alone; ours keeps the tracked-ratio rule too, as a thin two-view map is lost within 0.25 s
+  // without it. 0: keyframe_max_interval_s from the start.
+  double keyframe_interval_before_imu_s = 0.25;
   int local_keyframes = 20;               // covisible keyframes whose points tracking searches
   int triangulation_neighbours = 10;      // ORB-SLAM3 monocular: 30 with a larger map; ours is smaller
   int local_ba_window = 10;               // ORB-SLAM3: 10 keyframes in the inertial local BA
@@ -382,7 +387,7 @@ class VisualInertialSlam {
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
     std::string initializer;  // the strategy that built the first map
-    std::size_t seeding_attempts = 0, seeded_maps = 0, seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
+    std::size_t seeding_attempts = 0, seeding_skipped_moving = 0, seeded_maps = 0, seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
     std::size_t seed_points_dropped = 0;
     std::size_t seed_pooled_matches = 0;  // of the seed that built the map: ranges of earlier frames
     double seed_median_range_m = 0.0, seed_scale_correction = 0.0;

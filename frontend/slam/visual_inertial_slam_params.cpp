@@ -28,6 +28,8 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.keyframe_max_interval_s = node.getInRange<double>("keyframe_max_interval_s", p.keyframe_max_interval_s, 0.05, 10.0);
   p.keyframe_min_interval_s = node.getInRange<double>("keyframe_min_interval_s", p.keyframe_min_interval_s, 0.0, 10.0);
   p.keyframe_tracked_ratio = node.getInRange<double>("keyframe_tracked_ratio", p.keyframe_tracked_ratio, 0.1, 1.0);
+  p.keyframe_interval_before_imu_s =
+      node.getInRange<double>("keyframe_interval_before_imu_s", p.keyframe_interval_before_imu_s, 0.0, 10.0);
   p.local_keyframes = node.getInRange<int>("local_keyframes", p.local_keyframes, 1, 200);
   p.triangulation_neighbours = node.getInRange<int>("triangulation_neighbours", p.triangulation_neighbours, 1, 100);
   p.local_ba_window = node.getInRange<int>("local_ba_window", p.local_ba_window, 2, 100);

@@ -116,14 +116,15 @@ TEST(VisualInertialSlam, InitializesAndTracksEveryFrameOfAShortSequence) {
   EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
   EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 0u);
   EXPECT_GT(report["keyframes"].get<std::size_t>(), 10u);
-  // vio.yaml seeds the map across the cameras from the first frames, at rest: the IMU initialization
-  // follows after its 2 s, with the seed's scale, and the IMU measures the scale itself once walking.
+  // vio.yaml seeds the map across the cameras from the first frames, at rest (once the IMU has shown
+  // 0.3 s of it): the IMU initialization follows after its 2 s, with the seed's scale, and the IMU
+  // measures the scale itself once walking (here at that initialization already: the walk begins at 2 s).
   EXPECT_EQ(report["initializer"], "cross_camera_seed");
   EXPECT_GE(report["time_to_metric_scale_s"].get<double>(), 2.0);
   EXPECT_LE(report["time_to_metric_scale_s"].get<double>(), 3.0);
   EXPECT_GE(slam["seed_matches"].get<std::size_t>(), 10u);
   EXPECT_GT(slam["seed_points_dropped"].get<std::size_t>(), 0u);
-  EXPECT_GT(slam["time_to_imu_observed_scale_s"].get<double>(), report["time_to_metric_scale_s"].get<double>());
+  EXPECT_GE(slam["time_to_imu_observed_scale_s"].get<double>(), report["time_to_metric_scale_s"].get<double>());
   EXPECT_LT(slam["time_to_imu_observed_scale_s"].get<double>(), 8.0);
   const eval::TrajectoryEvaluation e = evaluate(shortSequence(), run);
   EXPECT_GE(e.coverage, 0.99);
@@ -246,6 +247,25 @@ TEST(VisualInertialSlam, WaitsThroughTenSecondsAtRestBeforeWalking) {
   const eval::TrajectoryEvaluation e = evaluate(dataset, run);
   EXPECT_GE(e.coverage, 0.99);
   EXPECT_LT(e.ape_2d.rmse, 0.5);
+}
+
+// Walking from the first frame (the run starts 2 s into a walk): the seeding stands aside (its guessed
+// depths would carry the walk at a wrong scale), the gyro-aided two-view has parallax within frames, and
+// with keyframes every 0.25 s until then the IMU initialization comes after its 2 s.
+TEST(VisualInertialSlam, AWalkingStartIsNotSeededAndReachesMetricScaleWithinThreeSeconds) {
+  const std::string dir = test::scratchDir();
+  const std::string dataset = renderSequence(dir, 0.0, 10.0);
+  const std::string run = dir + "/run";
+  const nlohmann::json report = runVio(dataset, run, {"modules.source.params.start_offset_s=2"});
+  const nlohmann::json& slam = report["modules"]["slam"];
+  EXPECT_EQ(report["initializer"], "gyro_two_view") << slam.dump(1);
+  EXPECT_EQ(slam["seeded_maps"].get<std::size_t>(), 0u);
+  EXPECT_GT(slam["seeding_skipped_moving"].get<std::size_t>(), 0u);
+  EXPECT_LE(report["time_to_metric_scale_s"].get<double>(), 3.0);
+  EXPECT_EQ(slam["frames_without_pose"].get<std::size_t>(), 0u);
+  const eval::TrajectoryEvaluation e = evaluate(dataset, run);
+  EXPECT_GE(e.coverage, 0.99);
+  EXPECT_LT(e.ape_3d.rmse, 0.25);
 }
 
 // The demo site walked round and back to its start (configs/scenarios/demo_loop.yaml, back at 38 s of

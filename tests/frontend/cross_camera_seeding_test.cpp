@@ -245,7 +245,8 @@ TEST(CrossCameraSeeding, AFlatSceneSeedsNothingAndLeavesTheMapAlone) {
 TEST(CrossCameraSeeding, ConfigAndBadInput) {
   const CrossCameraSeedingParams p = CrossCameraSeedingParams::fromConfig(
       Config::fromString("{min_depth_m: 0.5, depth_hypotheses: 32, after_loss: true, band_corners: 40, "
-                         "band_corner_min_ncc: 0.8, pool_window_s: 0.5, pool_merge_px: 3}",
+                         "band_corner_min_ncc: 0.8, pool_window_s: 0.5, pool_merge_px: 3, max_accel_stddev: 0.5, "
+                         "still_window_s: 0.2}",
                          "t.yaml").root());
   EXPECT_DOUBLE_EQ(p.min_depth_m, 0.5);
   EXPECT_EQ(p.band_corners, 40);
@@ -254,7 +255,11 @@ TEST(CrossCameraSeeding, ConfigAndBadInput) {
   EXPECT_TRUE(p.after_loss);
   EXPECT_DOUBLE_EQ(p.pool_window_s, 0.5);
   EXPECT_DOUBLE_EQ(p.pool_merge_px, 3.0);
+  EXPECT_DOUBLE_EQ(p.max_accel_stddev, 0.5);
+  EXPECT_DOUBLE_EQ(p.still_window_s, 0.2);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{pool_window_s: -1}", "t.yaml").root()), Error);
+  EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{max_accel_stddev: -0.1}", "t.yaml").root()), Error);
+  EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{still_window_s: 0}", "t.yaml").root()), Error);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{back_camera: 0}", "t.yaml").root()), Error);
   EXPECT_THROW(CrossCameraSeedingParams::fromConfig(Config::fromString("{min_depth_m: 5, max_depth_m: 2}", "t.yaml").root()),
                Error);

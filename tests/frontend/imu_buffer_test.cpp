@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "tests/backend/synthetic_vi_scene.hpp"
 
@@ -42,6 +44,25 @@ TEST(ImuBuffer, PreintegratesWhatItCoversAndIgnoresOutOfOrderSamples) {
   Eigen::Vector3d accel, gyro;
   EXPECT_TRUE(buffer.mean(0.0, 0.1, &accel, &gyro));
   EXPECT_FALSE(buffer.mean(2.0, 3.0, &accel, &gyro));
+}
+
+// Walking shakes the accelerometer's magnitude; standing and turning in place leave it at gravity.
+TEST(ImuBuffer, SpreadOfTheSpecificForceSeparatesShakingFromStillness) {
+  ImuBuffer buffer;
+  const Eigen::Vector3d gravity_up(0.0, 0.0, 9.81);
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * 1e-3;
+    // Still for 0.5 s (turning about the vertical: the rate does not touch the force), then a 2 Hz
+    // bounce of 0.8 m/s^2 amplitude along the vertical.
+    const double bounce = t < 0.5 ? 0.0 : 0.8 * std::sin(2.0 * M_PI * 2.0 * (t - 0.5));
+    buffer.push({t, Eigen::Vector3d(0.0, 0.0, 0.9), gravity_up + Eigen::Vector3d(0.0, 0.0, bounce)});
+  }
+  const std::optional<double> still = buffer.specificForceSpread(0.0, 0.49);
+  const std::optional<double> shaking = buffer.specificForceSpread(0.5, 1.0);
+  ASSERT_TRUE(still && shaking);
+  EXPECT_LT(*still, 1e-9);
+  EXPECT_NEAR(*shaking, 0.8 / std::sqrt(2.0), 0.01);  // a sine's standard deviation over whole periods
+  EXPECT_FALSE(buffer.specificForceSpread(2.0, 3.0));
 }
 
 }  // namespace

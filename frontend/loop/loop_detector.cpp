@@ -188,7 +188,9 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
       traceRefusal(fmt::format("; the keyframe before: {} inliers, no pose (the keyframe after may confirm it)",
                                earlier_inliers));
       ++counts_.refused_consistency;
-      if (!unconfirmed_) unconfirmed_ = Unconfirmed{keyframe, candidate.keyframe, loop_map.id(), candidate.score, keyframes, difference};
+      if (!unconfirmed_) {
+        unconfirmed_ = Unconfirmed{keyframe, candidate.keyframe, loop_map.id(), candidate.score, keyframes, difference};
+      }
       continue;
     }
     const SE3 earlier_difference = *earlier_by_loop * map.keyFrame(*query.previous).T_world_imu.inverse();

@@ -81,7 +81,7 @@ bool ImuBuffer::mean(double t0, double t1, Eigen::Vector3d* accel, Eigen::Vector
 std::optional<double> ImuBuffer::specificForceSpread(double t0, double t1) const {
   const std::shared_lock lock(mutex_);
   std::vector<double> magnitudes;
-  for (const ImuSample& s : samples_) {
+  for (const ImuSample& s : slice(t0, t1)) {
     if (s.t >= t0 && s.t <= t1) magnitudes.push_back(s.accel.norm());
   }
   if (magnitudes.size() < 2) return std::nullopt;

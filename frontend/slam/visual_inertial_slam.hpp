@@ -9,8 +9,9 @@
 // last keyframe) from a predicted pose: gyro rotation and constant velocity until the IMU is
 // initialized, IMU preintegration from the last keyframe after. A keyframe is made when the tracked
 // points fall below `keyframe_tracked_ratio` of the last keyframe's or `keyframe_max_interval_s` has
-// passed (`keyframe_interval_before_imu_s` until the IMU is initialized); local mapping then triangulates new points per camera with its covisible neighbours, culls
-// points that tracking rarely finds, fuses duplicated points with the neighbours (across cameras too),
+// passed (`keyframe_interval_before_imu_s` until the IMU is initialized); local mapping then
+// triangulates new points per camera with its covisible neighbours, culls points that tracking rarely
+// finds, fuses duplicated points with the neighbours (across cameras too),
 // runs local BA (visual before the IMU is initialized, inertial after) and culls redundant keyframes.
 // The IMU is initialized once the map spans `inertial_init_after_s` (scale, gravity, biases, then a
 // full inertial BA), and refined at the `inertial_refine_after_s` marks (the inertial-only MAP again on
@@ -387,7 +388,8 @@ class VisualInertialSlam {
     double extraction_s = 0.0, tracking_s = 0.0, mapping_s = 0.0;
     std::string inertial_failure;
     std::string initializer;  // the strategy that built the first map
-    std::size_t seeding_attempts = 0, seeding_skipped_moving = 0, seeded_maps = 0, seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
+    std::size_t seeding_attempts = 0, seeding_skipped_moving = 0, seeded_maps = 0;
+    std::size_t seed_matches = 0, seed_corner_matches = 0, seed_band_features = 0;
     std::size_t seed_points_dropped = 0;
     std::size_t seed_pooled_matches = 0;  // of the seed that built the map: ranges of earlier frames
     double seed_median_range_m = 0.0, seed_scale_correction = 0.0;

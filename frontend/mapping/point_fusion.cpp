@@ -11,6 +11,22 @@ bool observedIn(const MapPoint& point, KeyFrameId keyframe, int camera) {
                      [&](const Observation& o) { return o.keyframe == keyframe && o.camera == camera; });
 }
 
+// Whether a landmark at `position` lands within `radius_px` (times the keypoint's scale) of every
+// keypoint that observes `point`.
+bool landsOnObservations(const Map& map, const Rig& rig, const Eigen::Vector3d& position, const MapPoint& point,
+                         double radius_px) {
+  return std::all_of(point.observations.begin(), point.observations.end(), [&](const Observation& o) {
+    if (!map.hasKeyFrame(o.keyframe) || static_cast<std::size_t>(o.camera) >= rig.cameras.size()) return false;
+    const KeyFrame& kf = map.keyFrame(o.keyframe);
+    const RigCamera& camera = rig.cameras[static_cast<std::size_t>(o.camera)];
+    const CameraFeatures& features = kf.cameras[static_cast<std::size_t>(o.camera)];
+    const cv::KeyPoint& kp = features.keypoints[static_cast<std::size_t>(o.keypoint)];
+    Eigen::Vector2d uv;
+    if (!camera.model->project((kf.T_world_imu * camera.T_imu_cam).inverse() * position, &uv)) return false;
+    return (uv - Eigen::Vector2d(kp.pt.x, kp.pt.y)).norm() <= radius_px * features.pyramid.scale(kp.octave);
+  });
+}
+
 // Projects `points` into every camera of `target` and fuses what lands on a keypoint.
 void fuseInto(Map& map, KeyFrameId target, const std::vector<MapPointId>& points, const Rig& rig,
               const PointFusionParams& params, PointFusionCounts& counts) {
@@ -37,8 +53,18 @@ void fuseInto(Map& map, KeyFrameId target, const std::vector<MapPointId>& points
         map.updateNormalAndDistances(point, rig);
         ++counts.observations_added;
       } else if (*present != point) {
-        // ORB-SLAM3 keeps the point with more observations.
-        const bool keep_present = map.mapPoint(*present).observations.size() >= map.mapPoint(point).observations.size();
+        // ORB-SLAM3 keeps the point with more observations; with consistent_merges, of the two only
+        // one that the other's observers see where they saw theirs.
+        const MapPoint& a = map.mapPoint(*present);
+        const MapPoint& b = map.mapPoint(point);
+        const double radius = params.matcher.radius_px;
+        const bool present_fits = !params.consistent_merges || landsOnObservations(map, rig, a.position, b, radius);
+        const bool point_fits = !params.consistent_merges || landsOnObservations(map, rig, b.position, a, radius);
+        if (!present_fits && !point_fits) {
+          ++counts.refused_inconsistent;
+          continue;
+        }
+        const bool keep_present = present_fits && (!point_fits || a.observations.size() >= b.observations.size());
         const MapPointId from = keep_present ? point : *present, into = keep_present ? *present : point;
         map.replaceMapPoint(from, into, rig);
         counts.merges.emplace_back(from, into);
@@ -63,6 +89,7 @@ std::vector<MapPointId> pointsOf(const KeyFrame& keyframe) {
 PointFusionParams PointFusionParams::fromConfig(const ConfigNode& node) {
   PointFusionParams p;
   p.matcher = ProjectionMatcherParams::fromConfig(node.child("matcher", true), p.matcher);
+  p.consistent_merges = node.get<bool>("consistent_merges", p.consistent_merges);
   return p;
 }
 

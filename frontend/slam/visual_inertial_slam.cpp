@@ -706,6 +706,7 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
       const PointFusionCounts fused = fuseWithNeighbours(map, keyframe, {neighbours.begin(), neighbours.end()}, rig_, params_.fusion);
       counters_.points_fused += fused.merged;
       counters_.fusion_observations += fused.observations_added;
+      counters_.fusions_refused += fused.refused_inconsistent;
       unpublished_merges_.insert(unpublished_merges_.end(), fused.merges.begin(), fused.merges.end());
     }
   }
@@ -1134,6 +1135,7 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"points_culled", counters_.points_culled},
           {"points_fused", counters_.points_fused},
           {"observations_added_by_fusion", counters_.fusion_observations},
+          {"fusions_refused_inconsistent", counters_.fusions_refused},
           {"plan_corrections", counters_.plan_corrections},
           {"plan_corrections_ignored", counters_.plan_corrections_ignored},
           {"plan_keyframes_moved", counters_.plan_keyframes_moved},

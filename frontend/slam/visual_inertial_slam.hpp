@@ -150,6 +150,10 @@ struct VisualInertialSlamParams {
     LoopDetectionParams detection;
     LoopCorrectionParams correction;
     int fusion_keyframes = 5;  // the current keyframe's covisible ones whose points are fused too
+    // The two sides' points merged only where they agree (PointFusionParams::consistent_merges): on
+    // floor_1 seed 3 the loop's 61 merges lay 0.9 m apart (median), and the odometry came out 4-5 %
+    // long for 10 s after it.
+    bool consistent_fusion = true;
     // A full inertial BA after each correction (ORB-SLAM3 runs one): the essential graph alone spreads the
     // drift evenly along the path, the BA puts it where the visual and inertial terms say it came from.
     bool global_ba = true;
@@ -158,7 +162,8 @@ struct VisualInertialSlamParams {
     // revisit moves the active map into the earlier one's frame by the 4-DoF difference, once.
     bool merge_maps = true;
 
-    // Keys: enabled, vocabulary, detection {..}, correction {..}, fusion_keyframes, global_ba, merge_maps.
+    // Keys: enabled, vocabulary, detection {..}, correction {..}, fusion_keyframes, consistent_fusion,
+    // global_ba, merge_maps.
     static LoopClosing fromConfig(const ConfigNode& node);
   } loop_closing;
 
@@ -376,7 +381,8 @@ class VisualInertialSlam {
     std::size_t frames = 0, tracked = 0, lost = 0, imu_propagated = 0, premap_tracked = 0, premap_relocated = 0, premap_retracked = 0, map_resets = 0;
     std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
-    std::size_t points_fused = 0, fusion_observations = 0, local_ba_discarded = 0, keyframes_culled = 0;
+    std::size_t points_fused = 0, fusion_observations = 0, fusions_refused = 0, local_ba_discarded = 0,
+                keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
     std::size_t maps_merged = 0, merges_refused = 0, maps_merged_by_place = 0;
     std::size_t loops_closed = 0, loops_dropped = 0;

@@ -122,10 +122,13 @@ void VisualInertialSlam::applyPendingLoop() {
 void VisualInertialSlam::fuseLoopSides(Map& map, const LoopEdge& edge) {
   if (!params_.fuse_points) return;
   const std::vector<KeyFrameId> loop_side = keyFrameRegion(map, edge.loop, params_.loop_closing.detection.region_keyframes);
+  PointFusionParams fusion = params_.fusion;
+  fusion.consistent_merges = params_.loop_closing.consistent_fusion;
   for (const KeyFrameId k : keyFrameRegion(map, edge.current, params_.loop_closing.fusion_keyframes + 1)) {
-    const PointFusionCounts fused = fuseWithNeighbours(map, k, loop_side, rig_, params_.fusion);
+    const PointFusionCounts fused = fuseWithNeighbours(map, k, loop_side, rig_, fusion);
     counters_.points_fused += fused.merged;
     counters_.fusion_observations += fused.observations_added;
+    counters_.fusions_refused += fused.refused_inconsistent;
     unpublished_merges_.insert(unpublished_merges_.end(), fused.merges.begin(), fused.merges.end());
   }
 }

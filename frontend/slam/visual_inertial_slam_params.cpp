@@ -67,6 +67,7 @@ VisualInertialSlamParams::LoopClosing VisualInertialSlamParams::LoopClosing::fro
   p.detection = LoopDetectionParams::fromConfig(node.child("detection", true));
   p.correction = LoopCorrectionParams::fromConfig(node.child("correction", true));
   p.fusion_keyframes = node.getInRange<int>("fusion_keyframes", p.fusion_keyframes, 0, 100);
+  p.consistent_fusion = node.get<bool>("consistent_fusion", p.consistent_fusion);
   p.global_ba = node.get<bool>("global_ba", p.global_ba);
   p.merge_maps = node.get<bool>("merge_maps", p.merge_maps);
   return p;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <numbers>
 
@@ -150,6 +151,93 @@ TEST(PointFusion, AMergedPointKeepsTheBetterObservedOneAndAddsItsStatistics) {
   FAIL() << "no point of c seen by b's camera 1";
 }
 
+// Two pairs of keyframes 3 m apart, each pair with a 1.5 m baseline, all looking one way. Pair a maps
+// landmarks 4-7 m ahead; pair c maps landmarks on the same rays from a1, `depth_factor` times as far,
+// with the same descriptors (a repeated texture). From a1 every pair lands on one keypoint.
+struct TwoSidedScene {
+  Rig rig = test::syntheticRig();
+  Map map;
+  KeyFrameId a1 = 0, c1 = 0;
+  std::size_t landmarks = 0;
+
+  explicit TwoSidedScene(double depth_factor) {
+    std::mt19937 rng(5);
+    const SE3 T_a1(so3::exp(Eigen::Vector3d(0.0, 0.0, 0.3)), Eigen::Vector3d(0.0, 0.0, 1.4));
+    const Eigen::Vector3d along = T_a1.rotation() * rig.camera(0).T_imu_cam.rotation().col(0);
+    const Eigen::Vector3d across = T_a1.rotation() * rig.camera(0).T_imu_cam.rotation().col(1);
+    const SE3 T_a2(T_a1.rotation(), T_a1.translation() + 1.5 * along);
+    const SE3 T_c1(T_a1.rotation(), T_a1.translation() + 3.0 * across);
+    const SE3 T_c2(T_a1.rotation(), T_c1.translation() + 1.5 * along);
+    const Eigen::Vector3d eye = (T_a1 * rig.camera(0).T_imu_cam).translation();
+    std::uniform_real_distribution<double> inc(0.0, 35.0 * kDeg), az(-std::numbers::pi, std::numbers::pi), depth(4.0, 7.0);
+    std::vector<Eigen::Vector3d> near, far;
+    std::vector<cv::Mat> descriptors;
+    for (int i = 0; i < 150; ++i) {
+      near.push_back(test::pointInView(rig, 0, T_a1, inc(rng), az(rng), depth(rng)));
+      far.push_back(eye + depth_factor * (near.back() - eye));
+      descriptors.emplace_back(1, 32, CV_8UC1);
+      test::randomDescriptor(rng, descriptors.back().ptr<unsigned char>());
+    }
+    test::ViewOptions options;
+    options.max_level = 0;
+    options.max_flipped_bits = 8;
+    const auto side = [&](const SE3& T_1, const SE3& T_2, const std::vector<Eigen::Vector3d>& points) {
+      std::vector<test::SyntheticCameraView> views;
+      std::vector<KeyFrameId> ids;
+      for (const SE3* T : {&T_1, &T_2}) {
+        views.push_back(test::observe(rig, 0, *T, points, descriptors, rng, options));
+        KeyFrame kf;
+        kf.T_world_imu = *T;
+        kf.cameras.push_back(views.back().features);
+        kf.cameras.push_back(test::observe(rig, 1, *T, points, descriptors, rng, options).features);
+        ids.push_back(map.addKeyFrame(kf));
+      }
+      const auto keypointOf = [](const test::SyntheticCameraView& view, std::size_t j) -> std::optional<int> {
+        const auto it = std::find(view.truth.begin(), view.truth.end(), static_cast<int>(j));
+        if (it == view.truth.end()) return std::nullopt;
+        return static_cast<int>(it - view.truth.begin());
+      };
+      for (std::size_t j = 0; j < points.size(); ++j) {
+        const std::optional<int> k1 = keypointOf(views[0], j), k2 = keypointOf(views[1], j);
+        if (!k1 || !k2) continue;
+        const MapPointId id = map.addMapPoint(points[j], {ids[0], 0, *k1}, rig);
+        map.addObservation(id, {ids[1], 0, *k2});
+        map.updateDescriptor(id);
+        map.updateNormalAndDistances(id, rig);
+      }
+      return ids[0];
+    };
+    a1 = side(T_a1, T_a2, near);
+    c1 = side(T_c1, T_c2, far);
+    landmarks = near.size();
+  }
+};
+
+TEST(PointFusion, ConsistentMergesLeaveApartTwinsOnOneRayThatTheOtherSideSeesApart) {
+  PointFusionParams consistent;
+  consistent.consistent_merges = true;
+  TwoSidedScene same(1.0);
+  const PointFusionCounts duplicates = fuseWithNeighbours(same.map, same.c1, {same.a1}, same.rig, consistent);
+  RecordProperty("merged_same_landmarks", std::to_string(duplicates.merged));
+  EXPECT_GE(duplicates.merged, same.landmarks * 7 / 10);
+  EXPECT_LE(duplicates.refused_inconsistent, same.landmarks / 20);
+
+  // 1.4 times as far along a1's rays: 1.6-2.8 m apart, seen by c's keyframes where a's points are not.
+  TwoSidedScene apart(1.4);
+  const std::size_t points_before = apart.map.mapPoints().size();
+  const PointFusionCounts twins = fuseWithNeighbours(apart.map, apart.c1, {apart.a1}, apart.rig, consistent);
+  RecordProperty("refused_twins", std::to_string(twins.refused_inconsistent));
+  EXPECT_GE(twins.refused_inconsistent, apart.landmarks * 7 / 10);
+  EXPECT_EQ(twins.merged, 0u);
+  EXPECT_EQ(apart.map.mapPoints().size(), points_before);
+
+  // ORB-SLAM3's rule (the default, within one side's neighbours) merges them.
+  TwoSidedScene unchecked(1.4);
+  const PointFusionCounts merged = fuseWithNeighbours(unchecked.map, unchecked.c1, {unchecked.a1}, unchecked.rig, {});
+  EXPECT_GE(merged.merged, twins.refused_inconsistent * 9 / 10);
+  EXPECT_EQ(merged.refused_inconsistent, 0u);
+}
+
 TEST(PointFusion, ParamsReadTheMatcherOverTheFusionDefaults) {
   const PointFusionParams defaults = PointFusionParams::fromConfig(Config::fromString("{}", "f.yaml").root());
   EXPECT_DOUBLE_EQ(defaults.matcher.radius_px, 3.0);
@@ -157,6 +245,8 @@ TEST(PointFusion, ParamsReadTheMatcherOverTheFusionDefaults) {
   const PointFusionParams set = PointFusionParams::fromConfig(Config::fromString("{matcher: {radius_px: 5}}", "f.yaml").root());
   EXPECT_DOUBLE_EQ(set.matcher.radius_px, 5.0);
   EXPECT_EQ(set.matcher.max_distance, 50);
+  EXPECT_FALSE(defaults.consistent_merges);
+  EXPECT_TRUE(PointFusionParams::fromConfig(Config::fromString("{consistent_merges: true}", "f.yaml").root()).consistent_merges);
 }
 
 }  // namespace

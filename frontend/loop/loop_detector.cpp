@@ -91,25 +91,7 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
   if (!database_.contains(keyframe) || !map.hasKeyFrame(keyframe)) return std::nullopt;
   ++counts_.queries;
   const KeyFrame& query = map.keyFrame(keyframe);
-  if (const std::optional<Unconfirmed> pending = std::exchange(unconfirmed_, std::nullopt);
-      pending && query.previous == pending->query) {
-    const Map* loop_map = pending->map == map.id() ? &map : nullptr;
-    for (const Map* m : earlier) {
-      if (m->id() == pending->map) loop_map = m;
-    }
-    std::set<KeyFrameId> region = pending->region;
-    if (loop_map) std::erase_if(region, [&](KeyFrameId id) { return !loop_map->hasKeyFrame(id); });  // culled since
-    std::size_t inliers = 0;
-    const std::optional<SE3> by_loop =
-        loop_map && !region.empty() ? verify(*loop_map, query, regionPoints(*loop_map, region), rig, tracking, &inliers)
-                                    : std::nullopt;
-    const SE3 difference = by_loop ? *by_loop * query.T_world_imu.inverse() : SE3();
-    if (by_loop && plausible(difference, query.T_world_imu.translation(), loop_map == &map) &&
-        agree(pending->difference, difference, by_loop->translation())) {
-      ++counts_.verified;
-      return DetectedLoop{keyframe, pending->candidate, pending->map, pending->score, inliers, *by_loop};
-    }
-  }
+  if (std::optional<DetectedLoop> confirmed = confirmPending(map, query, earlier, rig, tracking)) return confirmed;
   const BowVector& words = database_.bow(keyframe);
   std::set<KeyFrameId> neighbourhood{keyframe};
   double bar = 1.0;
@@ -206,6 +188,31 @@ std::optional<DetectedLoop> LoopDetector::detect(const Map& map, KeyFrameId keyf
     return DetectedLoop{keyframe, candidate.keyframe, loop_map.id(), candidate.score, inliers, *by_loop};
   }
   return std::nullopt;
+}
+
+std::optional<DetectedLoop> LoopDetector::confirmPending(const Map& map, const KeyFrame& query,
+                                                         const std::vector<const Map*>& earlier, const Rig& rig,
+                                                         const LocalMapTrackingParams& tracking) {
+  const std::optional<Unconfirmed> pending = std::exchange(unconfirmed_, std::nullopt);
+  if (!pending || query.previous != pending->query) return std::nullopt;
+  const Map* loop_map = pending->map == map.id() ? &map : nullptr;
+  for (const Map* m : earlier) {
+    if (m->id() == pending->map) loop_map = m;
+  }
+  if (!loop_map) return std::nullopt;
+  std::set<KeyFrameId> region = pending->region;
+  std::erase_if(region, [&](KeyFrameId id) { return !loop_map->hasKeyFrame(id); });  // culled since
+  if (region.empty()) return std::nullopt;
+  std::size_t inliers = 0;
+  const std::optional<SE3> by_loop = verify(*loop_map, query, regionPoints(*loop_map, region), rig, tracking, &inliers);
+  if (!by_loop) return std::nullopt;
+  const SE3 difference = *by_loop * query.T_world_imu.inverse();
+  if (!plausible(difference, query.T_world_imu.translation(), loop_map == &map) ||
+      !agree(pending->difference, difference, by_loop->translation())) {
+    return std::nullopt;
+  }
+  ++counts_.verified;
+  return DetectedLoop{query.id, pending->candidate, pending->map, pending->score, inliers, *by_loop};
 }
 
 std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, const std::vector<MapPointId>& region,

@@ -118,6 +118,9 @@ class LoopDetector {
     SE3 difference;
   };
   std::optional<Unconfirmed> unconfirmed_;
+  // The loop the keyframe before `query` left unconfirmed, verified for `query` against the same region.
+  std::optional<DetectedLoop> confirmPending(const Map& map, const KeyFrame& query, const std::vector<const Map*>& earlier,
+                                             const Rig& rig, const LocalMapTrackingParams& tracking);
   // Whether two verified differences (by_loop * T_world_imu^-1) of consecutive keyframes agree.
   bool agree(const SE3& earlier, const SE3& later, const Eigen::Vector3d& position) const;
   LoopDetectionCounts counts_;

@@ -74,6 +74,7 @@ class PlanIntegrationModule : public Module {
     association_ = AssociationParams::fromConfig(params.child("association", true));
     mini_graph_ = MiniGraphParams::fromConfig(params.child("mini_graph", true));
     propagation_ = PropagationParams::fromConfig(params.child("propagation", true));
+    mini_graph_.parallel_dot = propagation_.parallel_dot;
     const ConfigNode initial = params.child("initial_pose_sigma", true);
     propagation_.initial_sigma_m = initial.getInRange<double>("xy_m", 0.0, 0.0, 100.0);
     initial_sigma_yaw_rad_ = initial.getInRange<double>("yaw_deg", 0.0, 0.0, 90.0) * M_PI / 180.0;
@@ -290,8 +291,8 @@ class PlanIntegrationModule : public Module {
     problem.earlier_correction = !stored_.empty();
     problem.initial_sigma_m = propagation_.initial_sigma_m;
     problem.initial_sigma_yaw_rad = propagation_.initial_sigma_yaw_rad;
-    for (const auto& [id, unused] : stored_) {
-      if (index.count(id)) problem.corrected.push_back(index[id]);
+    for (const auto& [id, stored] : stored_) {
+      if (index.count(id)) problem.corrected.push_back({index[id], stored.wall_normals});
     }
     for (const std::uint64_t id : seams_) {
       if (index.count(id)) problem.seams.insert(index[id]);

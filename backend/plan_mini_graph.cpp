@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "backend/optimizer.hpp"
@@ -33,21 +34,30 @@ struct ChainSigmas {
 };
 
 // How firmly `oldest` is placed: by the last placed keyframe before it (an earlier correction, else the
-// map's first keyframe with the plan anchor's own uncertainty) and the relative chain from there.
-ChainSigmas chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const RelativeEdgeSigmas& sigmas) {
-  std::size_t from = 0;
-  bool from_anchor = true;
-  for (std::size_t k : p.corrected) {
-    if (k < oldest) from = std::max(from, k), from_anchor = false;
+// map's first keyframe with the plan anchor's own uncertainty) and the relative chain from there. Any
+// wall places a keyframe's yaw; across this wall only a parallel one does: a keyframe a perpendicular
+// wall placed is where the drift left it along this wall's normal (floor_1: walls along a corridor
+// placed its keyframes across it, and the first wall across the corridor's end, 0.34 m off after a
+// 2 % long walk, moved them 0.15 m, held by the keyframe the last side wall had placed 7 s before).
+ChainSigmas chainSigmas(const MiniGraphProblem& p, std::size_t oldest, const RelativeEdgeSigmas& sigmas, double parallel_dot) {
+  const Eigen::Vector3d n = p.plan.normal();
+  std::optional<std::size_t> yaw_from, translation_from;
+  for (const PlacedKeyframe& placed : p.corrected) {
+    if (placed.keyframe >= oldest) continue;
+    yaw_from = std::max(yaw_from.value_or(0), placed.keyframe);
+    const bool across = std::any_of(placed.wall_normals.begin(), placed.wall_normals.end(),
+                                    [&](const Eigen::Vector3d& m) { return std::abs(m.dot(n)) >= parallel_dot; });
+    if (across) translation_from = std::max(translation_from.value_or(0), placed.keyframe);
   }
   double yaw2 = 0.0, translation2 = 0.0;
-  for (std::size_t k = from; k < oldest; ++k) {
+  for (std::size_t k = std::min(yaw_from.value_or(0), translation_from.value_or(0)); k < oldest; ++k) {
     const auto [yaw, translation] = sigmas.between(p.poses[k], p.poses[k + 1], p.seams.count(k + 1) > 0);
-    yaw2 += yaw * yaw;
-    translation2 += translation * translation;
+    if (k >= yaw_from.value_or(0)) yaw2 += yaw * yaw;
+    if (k >= translation_from.value_or(0)) translation2 += translation * translation;
   }
   ChainSigmas chain{std::sqrt(yaw2), std::sqrt(translation2)};
-  if (from_anchor) chain.initial_yaw = p.initial_sigma_yaw_rad, chain.initial_translation = p.initial_sigma_m;
+  if (!yaw_from) chain.initial_yaw = p.initial_sigma_yaw_rad;
+  if (!translation_from) chain.initial_translation = p.initial_sigma_m;
   return chain;
 }
 
@@ -65,7 +75,7 @@ double inflation(double offset, double sigmas, double model_sigma, double fixed_
 RelativeEdgeSigmas driftModelFor(const MiniGraphProblem& p, std::size_t first_observer, double sigma_angle,
                                  const MiniGraphParams& params) {
   RelativeEdgeSigmas model = params.relative;
-  const ChainSigmas chain = chainSigmas(p, first_observer, model);
+  const ChainSigmas chain = chainSigmas(p, first_observer, model, params.parallel_dot);
   const double offset = p.plan.signedDistance(p.detected_centre);
   const double turn = std::remainder(p.detected.azimuth - p.plan.azimuth, 2 * M_PI);
   const double yaw_scale = inflation(turn, params.drift_inflation_sigmas, chain.yaw, std::hypot(sigma_angle, chain.initial_yaw));
@@ -159,7 +169,7 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   } else {
     const Eigen::Vector3d n = p.plan.normal();
     const std::vector<Eigen::Vector3d> held{Eigen::Vector3d(-n.y(), n.x(), 0.0), Eigen::Vector3d::UnitZ()};
-    const ChainSigmas chain = chainSigmas(p, oldest, model);
+    const ChainSigmas chain = chainSigmas(p, oldest, model, params.parallel_dot);
     const double floor = model.translation_m;  // an oldest keyframe right after its reference
     const double tau = 1.0 / std::pow(std::max(chain.totalTranslation(), floor), 2);
     const PlanPriorWeights gauge{std::max(1.0 / (kGaugeSigmaHeld_m * kGaugeSigmaHeld_m) - tau, 0.0), tau,

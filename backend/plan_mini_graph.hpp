@@ -9,7 +9,7 @@
 // wall and vertically (one wall fixes just yaw and the across-wall position), and across it and in yaw
 // as firmly as the last placed keyframe before it (an earlier correction, else the plan anchor with its
 // own uncertainty) and the relative edges from there would hold it: the drift the chain between them
-// allows. An exact anchor in the window before any correction is the gauge, fixed. The result is
+// allows; across the wall, only a correction by a parallel wall counts as placing a keyframe. An exact anchor in the window before any correction is the gauge, fixed. The result is
 // corrected keyframe targets with the wall's normal, not pose edits: Step 2 propagates them.
 #include <set>
 #include <utility>
@@ -39,6 +39,9 @@ struct MiniGraphParams {
   // this many sigmas of what the model and the plan tolerance predict, the model was too confident: its
   // sigmas are scaled up until the offset is that many sigmas (an adaptive, covariance-matching step).
   double drift_inflation_sigmas = 3.0;
+  // An earlier correction places a keyframe across this wall when one of its walls' normals is this
+  // parallel (|n_a . n_b|) to the face's: the propagation's parallel_dot (not a mini_graph key).
+  double parallel_dot = 0.9;
 
   static MiniGraphParams fromConfig(const ConfigNode& node);
 };
@@ -47,6 +50,13 @@ struct WallObservationOf {
   std::size_t keyframe = 0;            // index into the problem's poses
   Eigen::Vector3d normal_body = Eigen::Vector3d::UnitX();
   double distance_body = 0.0;          // n_b . p_b = d_b in the keyframe's body frame
+};
+
+// A keyframe an earlier correction placed, with the normals of the walls that placed it: it is known
+// across those walls and in yaw, not along them.
+struct PlacedKeyframe {
+  std::size_t keyframe = 0;            // index into the problem's poses
+  std::vector<Eigen::Vector3d> wall_normals;
 };
 
 struct MiniGraphProblem {
@@ -63,7 +73,7 @@ struct MiniGraphProblem {
   // places that keyframe: the chain from it starts this uncertain. 0 = exact (the first keyframe is fixed).
   double initial_sigma_m = 0.0;
   double initial_sigma_yaw_rad = 0.0;
-  std::vector<std::size_t> corrected;  // keyframes an earlier correction placed (any order)
+  std::vector<PlacedKeyframe> corrected;  // keyframes an earlier correction placed (any order)
   std::set<std::size_t> seams;         // first keyframes after a map merge
 };
 

@@ -34,7 +34,7 @@ void observeWall(MiniGraphProblem& p, int first, int last) {
   const WallObservationOf& o = p.observations[8];
   const SE3& T = p.poses[o.keyframe];
   const Eigen::Vector3d n_w = T.rotation() * o.normal_body;
-  p.detected_centre = T.translation() + n_w * (-o.distance_body);
+  p.detected_centre = T.translation() + n_w * o.distance_body;
   p.detected = VerticalPlane::throughPoint(n_w, p.detected_centre);
 }
 
@@ -146,6 +146,40 @@ TEST(PlanMiniGraph, AnInitialPoseKnownToBeOffLetsTheFirstWallTurnTheStartToo) {
     if (t.keyframe > 15) continue;  // the observers
     EXPECT_NEAR(yawOf(t.target.rotation()), 0.0, 0.005) << "keyframe " << t.keyframe;
   }
+}
+
+// Keyframe 17, just before the window (18-37), was placed by an earlier correction. Placed by a wall
+// perpendicular to this one (normal x), it knows nothing of where the walk is across this wall: the
+// window starts as loose as the chain from the first keyframe allows and the observers come onto the
+// face. Placed by a parallel wall, it holds the window's start there, and the observers stay farther off.
+TEST(PlanMiniGraph, OnlyAParallelWallsCorrectionHoldsTheWindowAcrossThisWall) {
+  const auto meanObserverError = [](const MiniGraphResult& r) {
+    double sum = 0.0;
+    int count = 0;
+    for (const CorrectedTarget& t : r.targets) {
+      if (t.keyframe < 20 || t.keyframe > 35) continue;
+      sum += acrossWallError(t.target, static_cast<int>(t.keyframe));
+      ++count;
+    }
+    return sum / count;
+  };
+  // A drift the chain from the first keyframe explains (0.1 m across the wall), so the drift model is
+  // not scaled up: what holds the window's start is the chain from the last keyframe placed across it.
+  MiniGraphProblem p = problem(true);
+  for (int k = 0; k < kKeyframes; ++k) {
+    p.poses[k] = applyCorrection(Pose4Dof{0.002, Eigen::Vector3d(0.05, 0.1, 0.0)}, truePose(k));
+  }
+  observeWall(p, 20, 35);
+  p.corrected = {{17, {Eigen::Vector3d::UnitX()}}};
+  const double perpendicular = meanObserverError(alignToPlan(p, MiniGraphParams{}));
+  p.corrected = {{17, {Eigen::Vector3d::UnitY()}}};
+  const double parallel = meanObserverError(alignToPlan(p, MiniGraphParams{}));
+  p.corrected.clear();
+  const double none = meanObserverError(alignToPlan(p, MiniGraphParams{}));
+  // (Any wall places yaw: the perpendicular one still holds the window's turn.)
+  EXPECT_NEAR(perpendicular, none, 0.01);
+  EXPECT_LT(perpendicular, 0.04);
+  EXPECT_GT(parallel, perpendicular + 0.02);
 }
 
 TEST(PlanMiniGraph, TheWindowIsCappedToTheMostRecentKeyframes) {

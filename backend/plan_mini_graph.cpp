@@ -145,7 +145,8 @@ MiniGraphResult alignToPlan(const MiniGraphProblem& p, const MiniGraphParams& pa
   for (const WallObservationOf& o : p.observations) {
     if (!in_window.count(o.keyframe)) continue;  // beyond the window cap
     graph.emplace<PlaneProjectionFactor>(X(o.keyframe), W(0), o.normal_body, o.distance_body,
-                                         params.projection_sigma_angle, params.projection_sigma_distance);
+                                         params.projection_sigma_angle, params.projection_sigma_distance,
+                                         p.detected_centre.head<2>());
   }
   std::set<std::pair<std::size_t, std::size_t>> covisible;
   for (const auto& [a, b] : p.covisibility) {

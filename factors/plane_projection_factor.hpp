@@ -4,7 +4,11 @@
 // distance d_b: n_b . p_b = d_b), so the edge holds the local observation, not a drifted global one
 // (paper Sec. III-D Step 1). The observation is carried to the world with the current pose,
 //   n_w = R n_b,  d_w = d_b + n_w . t,
-// and compared with the wall: [wrap(azimuth(n_w) - azimuth) / sigma_angle; (d_w - distance) / sigma_distance].
+// and compared with the wall: [wrap(azimuth(n_w) - azimuth) / sigma_angle; (offset_w - offset) / sigma_distance],
+// a plane's offset being its distance from the reference point `at` (the detected wall's centre; the
+// origin by default), d - n . at, as the plane_alignment edge takes it.
+#include <Eigen/Core>
+
 #include "factors/factor.hpp"
 
 namespace mvp {
@@ -13,11 +17,12 @@ class PlaneProjectionFactor final : public Factor {
  public:
   PlaneProjectionFactor() = default;
   PlaneProjectionFactor(Key pose, Key wall, const Eigen::Vector3d& normal_body, double distance_body,
-                        double sigma_angle, double sigma_distance);
+                        double sigma_angle, double sigma_distance, const Eigen::Vector2d& at = Eigen::Vector2d::Zero());
 
   std::string type() const override { return "plane_projection"; }
   std::unique_ptr<ceres::CostFunction> costFunction() const override;
-  // params: normal [nx, ny, nz] and distance in the keyframe frame, sigma_angle (rad), sigma_distance (m).
+  // params: normal [nx, ny, nz] and distance in the keyframe frame, sigma_angle (rad), sigma_distance (m),
+  // at_x, at_y (m, default 0): the reference point.
   void configure(const std::vector<Key>& keys, const ConfigNode& params, const FactorContext& context) override;
 
  private:
@@ -26,6 +31,7 @@ class PlaneProjectionFactor final : public Factor {
   double distance_ = 0.0;
   double sigma_angle_ = 1.0;
   double sigma_distance_ = 1.0;
+  Eigen::Vector2d at_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace mvp

@@ -44,6 +44,36 @@ TEST(PlaneProjectionFactor, MovingAlongTheWallChangesNothing) {
   EXPECT_LT(test::evaluateFactor(factor, values).norm(), 1e-9);
 }
 
+// A wall 30 m from the origin, turned by 5 mrad about the point its observer saw: at the wall it still
+// meets the observation, at the origin it is 0.1 m (5 sigmas) off it. Moved 0.1 m across at the wall with
+// the same turn, it meets the observation at the origin, and the reference point shows the 0.1 m.
+TEST(PlaneProjectionFactor, TheOffsetIsTakenAtTheReferencePoint) {
+  const VerticalPlane wall{M_PI / 2, 30.0};  // y = 30, facing +y
+  const SE3 body(Eigen::Matrix3d::Identity(), Eigen::Vector3d(20.0, 32.0, 1.3));
+  const Eigen::Vector3d normal_body = wall.normal();
+  const double distance_body = wall.distance - wall.normal().dot(body.translation());
+  const Eigen::Vector2d at(20.0, 30.0);
+  const auto residual = [&](const VerticalPlane& w, const Eigen::Vector2d& reference) {
+    Values values;
+    values.insertPose(X(0), body, true);
+    values.insertVerticalPlane(W(0), w);
+    return test::evaluateFactor(PlaneProjectionFactor(X(0), W(0), normal_body, distance_body, 0.01, 0.02, reference), values);
+  };
+  // The wall turned by 5 mrad about (20, 30): its distance from the origin changes by 0.1 m.
+  const VerticalPlane turned = VerticalPlane::throughPoint(Eigen::Vector3d(-std::sin(0.005), std::cos(0.005), 0.0),
+                                                           Eigen::Vector3d(20.0, 30.0, 0.0));
+  EXPECT_NEAR(residual(turned, at)[1], 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(residual(turned, Eigen::Vector2d::Zero())[1]), 5.0, 0.05);
+  // The wall 0.1 m farther across at (20, 30), turned so that its distance from the origin is unchanged.
+  const VerticalPlane shifted = VerticalPlane::throughPoint(turned.normal(), Eigen::Vector3d(20.0, 30.1, 0.0));
+  EXPECT_NEAR(residual(shifted, Eigen::Vector2d::Zero())[1], 0.0, 0.05);
+  EXPECT_NEAR(std::abs(residual(shifted, at)[1]), 5.0, 0.01);
+  Values values;
+  values.insertPose(X(0), SE3(rotationFromYaw(0.02), Eigen::Vector3d(0.1, -0.2, 0.0)) * body, true);
+  values.insertVerticalPlane(W(0), shifted);
+  EXPECT_CORRECT_FACTOR_JACOBIANS(PlaneProjectionFactor(X(0), W(0), normal_body, distance_body, 0.01, 0.02, at), values, 1e-6);
+}
+
 TEST(PlaneProjectionFactor, FromYamlAndNanIsAnError) {
   const Config good = Config::fromString(
       "type: plane_projection\nkeys: [X1, W2]\nparams: {normal: [1, 0, 0], distance: 2.5, sigma_angle: 0.01}\n", "g.yaml");

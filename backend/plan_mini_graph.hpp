@@ -9,8 +9,9 @@
 // wall and vertically (one wall fixes just yaw and the across-wall position), and across it and in yaw
 // as firmly as the last placed keyframe before it (an earlier correction, else the plan anchor with its
 // own uncertainty) and the relative edges from there would hold it: the drift the chain between them
-// allows; across the wall, only a correction by a parallel wall counts as placing a keyframe. An exact anchor in the window before any correction is the gauge, fixed. The result is
-// corrected keyframe targets with the wall's normal, not pose edits: Step 2 propagates them.
+// allows; across the wall, only a correction by a parallel wall counts as placing a keyframe. An exact
+// anchor in the window before any correction is the gauge, fixed. The result is corrected keyframe
+// targets with the wall's normal, not pose edits: Step 2 propagates them.
 #include <set>
 #include <utility>
 #include <vector>

@@ -89,8 +89,11 @@ def main():
     summary = {name: {key: mean([r[key] for r in rows if r["config"] == name]) for key in keys} for name in configs}
     per_seed = {seed: {name: {key: mean([r[key] for r in rows if r["config"] == name and r["seed"] == seed]) for key in keys}
                        for name in configs} for seed in seeds}
+    # Per scenario over its seeds: the issue judges the SLAM task per sequence type.
+    per_scenario = {scenario: {name: {key: mean([r[key] for r in rows if r["config"] == name and r["scenario"] == scenario])
+                                      for key in keys} for name in configs} for scenario in scenarios}
     result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
-              "seeds": seeds, "runs": rows, "mean": summary, "mean_per_seed": per_seed}
+              "seeds": seeds, "runs": rows, "mean": summary, "mean_per_seed": per_seed, "mean_per_scenario": per_scenario}
     lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "
              f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, "
              f"simulator seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}, one run each:", "",
@@ -107,6 +110,12 @@ def main():
     for name, seed, s in means + [(name, "all", summary[name]) for name in configs]:
         lines.append(f"| {name} | {seed} | {fmt(s['ape_2d_rmse_m'])} | {fmt(s['score_localization'], 1)} | {fmt(s['ape_3d_rmse_m'])} | "
                      f"{fmt(s['score_slam'], 1)} |")
+    if len(seeds) > 1:
+        lines += ["", f"Mean over seeds {', '.join(map(str, seeds))} per scenario, APE 2D plan / APE 3D (m):", "",
+                  "| scenario | " + " | ".join(configs) + " |", "|---|" + "---:|" * len(configs)]
+        for scenario, by_config in per_scenario.items():
+            lines.append(f"| {scenario} | " + " | ".join(f"{fmt(s['ape_2d_rmse_m'])} / {fmt(s['ape_3d_rmse_m'])}"
+                                                       for s in by_config.values()) + " |")
     write_results(args.out, result, lines)
     return 0
 

@@ -23,3 +23,4 @@ configs:
   partition_guard: ../../configs/ablations/partition_guard.yaml
   soft_persistence: ../../configs/ablations/soft_persistence.yaml
   no_band_corners: ../../configs/ablations/no_band_corners.yaml
+  stiff_yaw: ../../configs/ablations/stiff_yaw.yaml

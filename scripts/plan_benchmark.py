@@ -86,12 +86,15 @@ def main():
                              **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
 
     keys = ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")
-    summary = {name: {key: mean([r[key] for r in rows if r["config"] == name]) for key in keys} for name in configs}
-    per_seed = {seed: {name: {key: mean([r[key] for r in rows if r["config"] == name and r["seed"] == seed]) for key in keys}
-                       for name in configs} for seed in seeds}
+    def means(**where):
+        """Each key's mean over the runs whose fields equal `where`."""
+        chosen = [r for r in rows if all(r[field] == value for field, value in where.items())]
+        return {key: mean([r[key] for r in chosen]) for key in keys}
+
+    summary = {name: means(config=name) for name in configs}
+    per_seed = {seed: {name: means(config=name, seed=seed) for name in configs} for seed in seeds}
     # Per scenario over its seeds: the issue judges the SLAM task per sequence type.
-    per_scenario = {scenario: {name: {key: mean([r[key] for r in rows if r["config"] == name and r["scenario"] == scenario])
-                                      for key in keys} for name in configs} for scenario in scenarios}
+    per_scenario = {scenario: {name: means(config=name, scenario=scenario) for name in configs} for scenario in scenarios}
     result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
               "seeds": seeds, "runs": rows, "mean": summary, "mean_per_seed": per_seed, "mean_per_scenario": per_scenario}
     lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "

@@ -7,10 +7,12 @@ detection apart from drift). Writes a JSON and a markdown table.
 
   python3 scripts/walls_benchmark.py [--suite benchmarks/suites/walls_replays.yaml] [--build build]
       [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/walls_replays] [--scenarios a,b] [--reuse-runs]
-      [--deterministic]
+      [--deterministic] [--seeds 1,2,3]
 
 --deterministic runs single-threaded (pipeline.threads 0): the same map on every call, for comparing
 variants across ablation configs (run folders get a __deterministic suffix).
+--seeds renders each scenario with each simulator seed (seed 1 is the scenario's own; the others are
+rendered into <scenario>__seed<N> and their runs named so); the pooled numbers pool every seed's runs.
 """
 import argparse
 import json
@@ -71,6 +73,7 @@ def main():
     parser.add_argument("--ablation", default="", help="ablation config (default: the suite's)")
     parser.add_argument("--reuse-runs", action="store_true", help="keep run folders that already hold run.json")
     parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
+    parser.add_argument("--seeds", default="1", help="comma-separated simulator seeds (1: the scenarios' own)")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -84,25 +87,28 @@ def main():
     mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
     suffix = "__deterministic" if args.deterministic else ""
     shipped, ablated = [], {name: [] for name in variants}
-    for scenario in scenarios:
-        data = dataset(binary, cache, scenario)
-        run_dir = cache / "runs" / f"{scenario}__walls{suffix}"
+    seeds = [int(s) for s in args.seeds.split(",")]
+    runs = [(scenario, seed) for seed in seeds for scenario in scenarios]
+    for scenario, seed in runs:
+        data = dataset(binary, cache, scenario, None if seed == 1 else seed)
+        seeded = scenario if seed == 1 else f"{scenario}__seed{seed}"
+        run_dir = cache / "runs" / f"{seeded}__walls{suffix}"
         run_json = run_once(binary, config, data, run_dir, args.reuse_runs, mode)
         report = evaluate(binary, data, run_dir, pathlib.Path("walls.json"))
         walls = run_json["modules"]["walls"]
-        shipped.append({"scenario": scenario, **wall_scores(report), "ape_3d_mean_m": report["ape_3d"]["mean_m"],
+        shipped.append({"scenario": scenario, "seed": seed, **wall_scores(report), "ape_3d_mean_m": report["ape_3d"]["mean_m"],
                         "wall_module_time_s": walls["time_s"], "run_time_s": run_json["wall_time_s"],
                         "wall_module_share": walls["time_s"] / run_json["wall_time_s"],
                         # CPU shares do not grow with contention: the module's thread CPU over the process's
                         "wall_module_cpu_s": walls["cpu_s"], "run_cpu_s": run_json["cpu_time_s"],
                         "wall_module_cpu_share": walls["cpu_s"] / run_json["cpu_time_s"],
                         "realtime_factor": run_json["realtime_factor"], "keyframes_fitted": walls["keyframes_fitted"]})
-        ablation_dir = cache / "runs" / f"{scenario}__{ablation.stem}{suffix}"
+        ablation_dir = cache / "runs" / f"{seeded}__{ablation.stem}{suffix}"
         run_once(binary, ablation, data, ablation_dir, args.reuse_runs, mode)
         for name, file in variants.items():
-            ablated[name].append({"scenario": scenario, **wall_scores(evaluate(binary, data, ablation_dir, pathlib.Path(file)))})
+            ablated[name].append({"scenario": scenario, "seed": seed, **wall_scores(evaluate(binary, data, ablation_dir, pathlib.Path(file)))})
 
-    result = {"suite": str(suite_path.relative_to(ROOT)), "shipped": shipped, "shipped_pooled": pooled(shipped),
+    result = {"suite": str(suite_path.relative_to(ROOT)), "seeds": seeds, "shipped": shipped, "shipped_pooled": pooled(shipped),
               "shipped_pooled_per_face": pooled([r["per_face"] for r in shipped]),
               "shipped_pooled_at_keyframes": pooled([r["at_keyframes"] for r in shipped]),
               "ablation": {name: {"runs": rows, "pooled": pooled(rows),
@@ -115,11 +121,11 @@ def main():
     lines = [f"Shipped `{config.relative_to(ROOT)}`, {'deterministic' if args.deterministic else 'threaded'}:", "",
              "Plan frame (walls where the estimate put them) and at keyframes (each placed by its reference keyframe's "
              "ground-truth pose: the detection apart from drift).", "",
-             "| scenario | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes | dup. | wall module time / run time | wall module CPU / run CPU | APE 3D mean (m) |",
-             "|---|---|---|---|---|---:|---:|---:|---:|"]
+             "| scenario | seed | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes | dup. | wall module time / run time | wall module CPU / run CPU | APE 3D mean (m) |",
+             "|---|---:|---|---|---|---|---:|---:|---:|---:|"]
     for r in shipped:
         k = r["at_keyframes"]
-        lines.append(f"| {r['scenario']} | {r['tp']} / {r['fp']} / {r['fn']} | {r['precision']:.3f} / {r['recall']:.3f} | "
+        lines.append(f"| {r['scenario']} | {r['seed']} | {r['tp']} / {r['fp']} / {r['fn']} | {r['precision']:.3f} / {r['recall']:.3f} | "
                      f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} | {r['duplicates']} | "
                      f"{r['wall_module_time_s']:.1f} / {r['run_time_s']:.1f} s ({100 * r['wall_module_share']:.1f} %) | "
                      f"{r['wall_module_cpu_s']:.1f} / {r['run_cpu_s']:.1f} s ({100 * r['wall_module_cpu_share']:.1f} %) | "
@@ -127,17 +133,21 @@ def main():
     p = result["shipped_pooled"]
     f = result["shipped_pooled_per_face"]
     k = result["shipped_pooled_at_keyframes"]
-    lines += [f"| **pooled** | {p['tp']} / {p['fp']} / {p['fn']} | **{p['precision']:.3f} / {p['recall']:.3f}** | "
+    lines += [f"| **pooled** | | {p['tp']} / {p['fp']} / {p['fn']} | **{p['precision']:.3f} / {p['recall']:.3f}** | "
               f"{k['tp']} / {k['fp']} / {k['fn']} | **{k['precision']:.3f} / {k['recall']:.3f}** | | | | |", "",
               f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
               f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",
-              f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios:", "",
-              "| variant | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes |",
-              "|---|---|---|---|---|"]
+              f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios"
+              f"{' and seeds, then per seed (plan frame)' if len(seeds) > 1 else ''}:", "",
+              "| variant | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes |"
+              + "".join(f" seed {seed} |" for seed in seeds if len(seeds) > 1),
+              "|---|---|---|---|---|" + "---|" * (len(seeds) if len(seeds) > 1 else 0)]
     for name, entry in result["ablation"].items():
         p, k = entry["pooled"], entry["pooled_at_keyframes"]
+        per_seed = [pooled([r for r in entry["runs"] if r["seed"] == seed]) for seed in seeds] if len(seeds) > 1 else []
         lines.append(f"| {name} | {p['tp']} / {p['fp']} / {p['fn']} | {p['precision']:.3f} / {p['recall']:.3f} | "
-                     f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} |")
+                     f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} |"
+                     + "".join(f" {q['tp']} / {q['fp']} / {q['fn']} |" for q in per_seed))
     out.with_suffix(".md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0

@@ -47,10 +47,11 @@ VerticalPlane planeOf(const Line2& line) {
 }
 
 // The largest run of inliers along the line without a gap that splits it: one above `max_gap`, unless
-// it is at most `max_closed_gap` and `gap_is_open` says it is closed.
+// it is at most `max_closed_gap` and `gap_is_open` says it is closed. At either end, the points past a
+// bridged gap are dropped while there are fewer than `min_past_closed` of them.
 std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vector<Eigen::Vector3d>& points,
                                               std::vector<std::size_t> inliers, double max_gap, double max_closed_gap,
-                                              const GapIsOpen& gap_is_open) {
+                                              int min_past_closed, const GapIsOpen& gap_is_open) {
   const Eigen::Vector2d along(-line.normal.y(), line.normal.x());
   std::sort(inliers.begin(), inliers.end(), [&](std::size_t a, std::size_t b) {
     return along.dot(points[a].head<2>()) < along.dot(points[b].head<2>());
@@ -70,6 +71,24 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
     if (k < inliers.size() && !splits(k)) continue;
     if (k - begin > best_end - best_begin) best_begin = begin, best_end = k;
     begin = k;
+  }
+  // The run's bridged gaps (all closed ones: an open one would have split it), then its thin ends.
+  const auto gapAfter = [&](std::size_t k) {
+    return along.dot(points[inliers[k + 1]].head<2>() - points[inliers[k]].head<2>()) > max_gap;
+  };
+  const auto past = static_cast<std::size_t>(std::max(min_past_closed, 1));
+  for (bool trimmed = true; trimmed;) {
+    trimmed = false;
+    for (std::size_t k = best_begin; k + 1 < best_end && k + 1 < best_begin + past; ++k) {
+      if (!gapAfter(k)) continue;
+      best_begin = k + 1, trimmed = true;
+      break;
+    }
+    for (std::size_t k = best_end - 1; k > best_begin && k + past > best_end; --k) {
+      if (!gapAfter(k - 1)) continue;
+      best_end = k, trimmed = true;
+      break;
+    }
   }
   return {inliers.begin() + static_cast<long>(best_begin), inliers.begin() + static_cast<long>(best_end)};
 }
@@ -148,6 +167,8 @@ WallFitParams WallFitParams::fromConfig(const ConfigNode& node) {
   p.max_view_angle_deg = node.getInRange<double>("max_view_angle_deg", p.max_view_angle_deg, 0.0, 90.0);
   p.max_gap_m = node.getInRange<double>("max_gap_m", p.max_gap_m, 0.0, 1000.0);
   p.max_closed_gap_m = node.getInRange<double>("max_closed_gap_m", p.max_closed_gap_m, 0.0, 1000.0);
+  p.min_points_past_closed_gap =
+      node.getInRange<int>("min_points_past_closed_gap", p.min_points_past_closed_gap, 1, 1000000);
   p.contiguity_check = node.get<bool>("contiguity_check", p.contiguity_check);
   p.min_sample_separation_m = node.getInRange<double>("min_sample_separation_m", p.min_sample_separation_m, 0.0, 100.0);
   p.max_walls = node.getInRange<int>("max_walls", p.max_walls, 0, 10000);
@@ -199,7 +220,8 @@ std::vector<FittedWall> fitVerticalWalls(const std::vector<Eigen::Vector3d>& poi
     inliers = inliersOf(refined, points, remaining, params.inlier_threshold_m);
     std::vector<std::size_t> run =
         params.contiguity_check
-            ? largestContiguousRun(refined, points, inliers, params.max_gap_m, params.max_closed_gap_m, gap_is_open)
+            ? largestContiguousRun(refined, points, inliers, params.max_gap_m, params.max_closed_gap_m,
+                                   params.min_points_past_closed_gap, gap_is_open)
             : inliers;
     if (run.size() < 2) {
       setAside(inliers);

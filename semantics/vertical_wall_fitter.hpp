@@ -33,6 +33,10 @@ struct WallFitParams {
   // ... unless it is at most this long and the caller finds it closed (no sight line through it): the
   // wall's points are sparse there, it is no door. <= max_gap_m: every larger gap splits.
   double max_closed_gap_m = 1.2;
+  // A closed gap is bridged only to at least this many points beyond it: a stray point or two past a
+  // featureless stretch is no evidence that the wall goes on, and bridged to, they ran walls past their
+  // end and across doors. 1: every closed gap is bridged.
+  int min_points_past_closed_gap = 3;
   bool contiguity_check = true;      // off: all inliers form the wall, whatever their gaps
   double min_sample_separation_m = 0.3;  // two-point samples closer than this define no direction
   int max_walls = 12;

@@ -14,7 +14,9 @@ struct WallCrossingParams {
   // The crossing must lie this far inside both segments: a T-junction or a corner, with the drift
   // between two passes, ends within it.
   double end_margin_m = 0.3;
-  double min_angle_deg = 20.0;  // flatter crossings are two fits of one wall
+  // Flatter crossings are two fits of one wall; those lie within the tracker's 5 deg, while the
+  // diagonals through a room's corner that cross a wall run 15-20 deg off it.
+  double min_angle_deg = 10.0;
 
   static WallCrossingParams fromConfig(const ConfigNode& node);
 };

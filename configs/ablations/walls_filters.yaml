@@ -53,3 +53,15 @@ modules:
       segmenter: {type: dataset_labels}
       file: walls_label_7hz.json
       label_rate_hz: 7.5
+  - name: walls_bridge_to_any   # a closed gap bridged even to one point beyond it (as before 2026-12-23)
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_bridge_to_any.json
+      fit: {min_points_past_closed_gap: 1}
+  - name: walls_crossing_20deg   # only crossings 20 deg apart or more count as an X (as before 2026-12-23)
+    type: wall_detection
+    params:
+      segmenter: {type: dataset_labels}
+      file: walls_crossing_20deg.json
+      crossing: {min_angle_deg: 20}

@@ -103,6 +103,29 @@ TEST(VerticalWallFitter, BridgesAGapUpToMaxClosedGapOnlyWhenTheCallerFindsItClos
   EXPECT_TRUE(asked.empty());
 }
 
+TEST(VerticalWallFitter, AClosedGapIsBridgedOnlyToEnoughPointsBeyondIt) {
+  std::mt19937 rng(7);
+  std::vector<Eigen::Vector3d> points;
+  addWall({0, 0}, {4, 0}, 80, 0.01, rng, &points);
+  points.emplace_back(5.0, 0.0, 1.0);  // two stray points past a 1 m stretch without any
+  points.emplace_back(5.1, 0.0, 2.0);
+  addWall({-4.0, 0}, {-1.0, 0}, 40, 0.01, rng, &points);  // a wall on the far side of a 1 m gap
+  WallFitParams params;
+  params.min_points_past_closed_gap = 1;  // every closed gap bridged
+  const auto closed = [](const VerticalPlane&, const Eigen::Vector2d&, const Eigen::Vector2d&, double, double) {
+    return false;
+  };
+  const auto bridged = fitVerticalWalls(points, {2, 3, 1.3}, params, {}, closed);
+  ASSERT_EQ(bridged.size(), 1u);
+  EXPECT_NEAR(std::max(bridged[0].p0.x(), bridged[0].p1.x()), 5.1, 0.05);
+
+  params.min_points_past_closed_gap = 3;  // as shipped
+  const auto trimmed = fitVerticalWalls(points, {2, 3, 1.3}, params, {}, closed);
+  ASSERT_EQ(trimmed.size(), 1u);
+  EXPECT_NEAR(std::max(trimmed[0].p0.x(), trimmed[0].p1.x()), 4.0, 0.1);  // the strays are cut off
+  EXPECT_NEAR(std::min(trimmed[0].p0.x(), trimmed[0].p1.x()), -4.0, 0.1);  // the wall beyond is not
+}
+
 TEST(VerticalWallFitter, ScatteredPointsOnALineAreNoWall) {
   // 30 points spread one every 0.8 m along a line: never a contiguous segment of 20.
   std::vector<Eigen::Vector3d> points;

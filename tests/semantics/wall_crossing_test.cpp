@@ -14,6 +14,8 @@ TEST(WallCrossing, AnXCrossesButCornersAndTJunctionsDoNot) {
   EXPECT_FALSE(segmentsCross(a0, a1, {0.2, -1}, {0.2, 1}, params));   // near a's end: a corner
   EXPECT_FALSE(segmentsCross(a0, a1, {5, -1}, {5, 1}, params));       // past a's end
   EXPECT_FALSE(segmentsCross(a0, a1, {0, 0.1}, {4, -0.2}, params));   // 4 deg apart: one wall twice
+  EXPECT_TRUE(segmentsCross(a0, a1, {1, -0.5}, {3, 0.5}, params));    // 27 deg: a corner's diagonal
+  EXPECT_TRUE(segmentsCross(a0, a1, {0.5, -0.45}, {3.5, 0.45}, params));  // 17 deg: still one
   EXPECT_FALSE(segmentsCross(a0, a1, {0, 1}, {4, 1}, params));        // parallel
   EXPECT_FALSE(segmentsCross(a0, a1, {2, -0.25}, {2, 0.25}, params)); // too short to lie inside by the margin
 }

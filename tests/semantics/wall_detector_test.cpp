@@ -217,7 +217,7 @@ TEST(WallDetector, AFusedPointCarriesItsLabelsOver) {
 
 TEST(WallDetector, ConfigReadsEveryPart) {
   const Config config = Config::fromString(
-      "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04, max_closed_gap_m: 1.2}\ntrack: {confirm_fits: 4}\n"
+      "labels: {saturation: 7}\nfit: {inlier_threshold_m: 0.04, max_closed_gap_m: 1.2, min_points_past_closed_gap: 4}\ntrack: {confirm_fits: 4}\n"
       "occlusion: {min_through_gap: 3, gap_window_keyframes: 4, split_at_doors: false, door_min_m: 0.9,\n"
       "  door_min_open: 3, door_min_piece_m: 1.5}\ncrossing: {enabled: false}\n"
       "local_radius_m: 6\n",
@@ -226,6 +226,7 @@ TEST(WallDetector, ConfigReadsEveryPart) {
   EXPECT_EQ(p.labels.saturation, 7);
   EXPECT_DOUBLE_EQ(p.fit.inlier_threshold_m, 0.04);
   EXPECT_DOUBLE_EQ(p.fit.max_closed_gap_m, 1.2);
+  EXPECT_EQ(p.fit.min_points_past_closed_gap, 4);
   EXPECT_EQ(p.occlusion.min_through_gap, 3);
   EXPECT_EQ(p.occlusion.gap_window_keyframes, 4);
   EXPECT_FALSE(p.occlusion.split_at_doors);

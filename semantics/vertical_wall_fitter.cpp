@@ -72,12 +72,13 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
     if (k - begin > best_end - best_begin) best_begin = begin, best_end = k;
     begin = k;
   }
-  // The run's bridged gaps (all closed ones: an open one would have split it), then its thin ends.
+  // Every gap above max_gap inside the run was judged closed and bridged. A bridge needs min_past_closed
+  // points beyond it: the thinner ends past one are cut, then the next bridge in is asked the same.
   const auto gapAfter = [&](std::size_t k) {
     return along.dot(points[inliers[k + 1]].head<2>() - points[inliers[k]].head<2>()) > max_gap;
   };
   const auto past = static_cast<std::size_t>(std::max(min_past_closed, 1));
-  for (bool trimmed = true; trimmed;) {
+  for (bool trimmed = true; trimmed && best_end > best_begin;) {
     trimmed = false;
     for (std::size_t k = best_begin; k + 1 < best_end && k + 1 < best_begin + past; ++k) {
       if (!gapAfter(k)) continue;

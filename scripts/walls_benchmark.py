@@ -133,18 +133,19 @@ def main():
     p = result["shipped_pooled"]
     f = result["shipped_pooled_per_face"]
     k = result["shipped_pooled_at_keyframes"]
+    seed_columns = seeds if len(seeds) > 1 else []  # the ablation table's per-seed totals
     lines += [f"| **pooled** | | {p['tp']} / {p['fp']} / {p['fn']} | **{p['precision']:.3f} / {p['recall']:.3f}** | "
               f"{k['tp']} / {k['fp']} / {k['fn']} | **{k['precision']:.3f} / {k['recall']:.3f}** | | | | |", "",
               f"Every ground-truth face scored as a wall of its own (`wall_detection_per_face`), pooled: TP {f['tp']}, "
               f"FP {f['fp']}, FN {f['fn']}, precision {f['precision']:.3f}, recall {f['recall']:.3f}.", "",
               f"Ablation `{ablation.relative_to(ROOT)}` (all variants on one map per scenario), pooled over the scenarios"
-              f"{' and seeds, then per seed (plan frame)' if len(seeds) > 1 else ''}:", "",
+              f"{' and seeds, then per seed (plan frame)' if seed_columns else ''}:", "",
               "| variant | TP / FP / FN plan frame | P / R plan frame | TP / FP / FN at keyframes | P / R at keyframes |"
-              + "".join(f" seed {seed} |" for seed in seeds if len(seeds) > 1),
-              "|---|---|---|---|---|" + "---|" * (len(seeds) if len(seeds) > 1 else 0)]
+              + "".join(f" seed {seed} |" for seed in seed_columns),
+              "|---|---|---|---|---|" + "---|" * len(seed_columns)]
     for name, entry in result["ablation"].items():
         p, k = entry["pooled"], entry["pooled_at_keyframes"]
-        per_seed = [pooled([r for r in entry["runs"] if r["seed"] == seed]) for seed in seeds] if len(seeds) > 1 else []
+        per_seed = [pooled([r for r in entry["runs"] if r["seed"] == seed]) for seed in seed_columns]
         lines.append(f"| {name} | {p['tp']} / {p['fp']} / {p['fn']} | {p['precision']:.3f} / {p['recall']:.3f} | "
                      f"{k['tp']} / {k['fp']} / {k['fn']} | {k['precision']:.3f} / {k['recall']:.3f} |"
                      + "".join(f" {q['tp']} / {q['fp']} / {q['fn']} |" for q in per_seed))

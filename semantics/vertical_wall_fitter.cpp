@@ -58,11 +58,14 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
   });
   double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
   for (std::size_t i : inliers) z_min = std::min(z_min, points[i].z()), z_max = std::max(z_max, points[i].z());
+  const auto gapBefore = [&](std::size_t k) {
+    return along.dot(points[inliers[k]].head<2>() - points[inliers[k - 1]].head<2>());
+  };
   const auto splits = [&](std::size_t k) {
-    const Eigen::Vector2d a = points[inliers[k - 1]].head<2>(), b = points[inliers[k]].head<2>();
-    const double gap = along.dot(b - a);
+    const double gap = gapBefore(k);
     if (gap <= max_gap) return false;
     if (gap > max_closed_gap || !gap_is_open) return true;
+    const Eigen::Vector2d a = points[inliers[k - 1]].head<2>(), b = points[inliers[k]].head<2>();
     const Eigen::Vector2d foot = line.distance * line.normal;
     return gap_is_open(planeOf(line), foot + along.dot(a) * along, foot + along.dot(b) * along, z_min, z_max);
   };
@@ -74,19 +77,16 @@ std::vector<std::size_t> largestContiguousRun(const Line2& line, const std::vect
   }
   // Every gap above max_gap inside the run was judged closed and bridged. A bridge needs min_past_closed
   // points beyond it: the thinner ends past one are cut, then the next bridge in is asked the same.
-  const auto gapAfter = [&](std::size_t k) {
-    return along.dot(points[inliers[k + 1]].head<2>() - points[inliers[k]].head<2>()) > max_gap;
-  };
   const auto past = static_cast<std::size_t>(std::max(min_past_closed, 1));
   for (bool trimmed = true; trimmed && best_end > best_begin;) {
     trimmed = false;
     for (std::size_t k = best_begin; k + 1 < best_end && k + 1 < best_begin + past; ++k) {
-      if (!gapAfter(k)) continue;
+      if (gapBefore(k + 1) <= max_gap) continue;
       best_begin = k + 1, trimmed = true;
       break;
     }
     for (std::size_t k = best_end - 1; k > best_begin && k + past > best_end; --k) {
-      if (!gapAfter(k - 1)) continue;
+      if (gapBefore(k) <= max_gap) continue;
       best_end = k, trimmed = true;
       break;
     }

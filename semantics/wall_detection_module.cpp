@@ -10,7 +10,8 @@
 // keyframe; the plan faces it matched (wall_matches) are written
 // with the walls. At the end, each wall is carried by how its best-supported keyframe moved between its
 // fit and the final estimate (keyframe_poses, already in the trajectory's frame, the plan's when
-// anchored) and written to `file` (walls.json) in the run folder.
+// anchored; a keyframe the SLAM culled moves as its surviving neighbour) and written to `file`
+// (walls.json) in the run folder.
 //
 // Keys: segmenter {type, classes, ...} (see segmenter.hpp), labels {..}, fit {..}, track {..},
 // local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame).
@@ -172,16 +173,30 @@ class WallDetectionModule : public Module {
   // corrected frame (walls away from the rig are not refitted).
   void carryThroughLoops(const MapViewMessage& view) {
     loops_seen_ = view.loops_closed;
-    const std::map<std::uint64_t, SE3> now(view.keyframe_poses.begin(), view.keyframe_poses.end());
-    std::map<std::uint64_t, SE3> deltas;
-    for (auto& [id, pose] : fit_poses_) {
-      const auto moved = now.find(id);
-      if (moved == now.end()) continue;
-      deltas[id] = moved->second * pose.inverse();
-      pose = moved->second;
-    }
+    const std::map<std::uint64_t, SE3> deltas = motionsTo({view.keyframe_poses.begin(), view.keyframe_poses.end()});
     detector_->carry(deltas);
+    for (const auto& [id, delta] : deltas) fit_poses_[id] = delta * fit_poses_[id];
     ++loop_carries_;
+  }
+
+  // How each fitted keyframe moved from its fit to `now`. One the SLAM has culled since moves as the
+  // latest surviving keyframe before it did (the first surviving one after it, if none is before): walls
+  // are carried by their best-supported keyframe, and a long stand makes many keyframes the SLAM later
+  // culls as redundant (floor_4: the core's 4.5 m wall, fitted from such a stand, was not carried and
+  // missing from walls.json).
+  std::map<std::uint64_t, SE3> motionsTo(const std::map<std::uint64_t, SE3>& now) const {
+    std::map<std::uint64_t, SE3> surviving;
+    for (const auto& [id, pose] : fit_poses_) {
+      const auto moved = now.find(id);
+      if (moved != now.end()) surviving[id] = moved->second * pose.inverse();
+    }
+    if (surviving.empty()) return surviving;
+    std::map<std::uint64_t, SE3> deltas;
+    for (const auto& [id, pose] : fit_poses_) {
+      const auto after = surviving.upper_bound(id);
+      deltas[id] = after == surviving.begin() ? after->second : std::prev(after)->second;
+    }
+    return deltas;
   }
 
   void label(const MapViewMessage& view) {
@@ -241,17 +256,15 @@ class WallDetectionModule : public Module {
   std::vector<TrackedWall> finalWalls() {
     const std::vector<TrackedWall>& tracked = detector_->tracker().walls();
     if (!final_poses_) return tracked;
-    const std::map<std::uint64_t, SE3> final_poses(final_poses_->T_world_imu.begin(), final_poses_->T_world_imu.end());
+    const std::map<std::uint64_t, SE3> deltas = motionsTo({final_poses_->T_world_imu.begin(), final_poses_->T_world_imu.end()});
     std::vector<TrackedWall> walls;
     for (const TrackedWall& wall : tracked) {
-      const std::uint64_t keyframe = bestMeasurement(wall).keyframe;
-      const auto now = final_poses.find(keyframe);
-      const auto then = fit_poses_.find(keyframe);
-      if (now == final_poses.end() || then == fit_poses_.end()) {
+      const auto delta = deltas.find(bestMeasurement(wall).keyframe);
+      if (delta == deltas.end()) {
         ++walls_not_carried_;
         continue;
       }
-      walls.push_back(movedBy(wall, now->second * then->second.inverse()));
+      walls.push_back(movedBy(wall, delta->second));
     }
     return walls;
   }

@@ -141,6 +141,17 @@ bool onRoomWall(const nlohmann::json& wall) {
          (near(p0.x(), p1.x()) && (near(p0.x(), 0) || near(p0.x(), 12)));
 }
 
+// The confirmed walls written, each expected on one of the room's walls.
+int confirmedOnRoomWalls(const nlohmann::json& walls) {
+  int confirmed = 0;
+  for (const auto& wall : walls) {
+    if (wall["state"] != "confirmed") continue;
+    ++confirmed;
+    EXPECT_TRUE(onRoomWall(wall)) << wall.dump();
+  }
+  return confirmed;
+}
+
 TEST_F(WallDetectionModuleTest, WallsFollowTheLabelImagesAndEndAtTheFinalKeyFramePoses) {
   auto module = make("segmenter: {type: dataset_labels}\n");
   start(*module);
@@ -148,17 +159,22 @@ TEST_F(WallDetectionModuleTest, WallsFollowTheLabelImagesAndEndAtTheFinalKeyFram
   const SE3 T_drift(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d(1.0, -2.0, 0.0));
   const auto keyframes = walk(*module, T_drift);
   const nlohmann::json walls = finish(*module, 1, keyframes)["walls"];
-  int confirmed = 0;
-  for (const auto& wall : walls) {
-    if (wall["state"] != "confirmed") continue;
-    ++confirmed;
-    EXPECT_TRUE(onRoomWall(wall)) << wall.dump();
-  }
-  EXPECT_EQ(confirmed, 4);
+  EXPECT_EQ(confirmedOnRoomWalls(walls), 4);
   const nlohmann::json report = module->report();
   EXPECT_EQ(report["frames_labelled"], 72);
   EXPECT_EQ(report["keyframes_fitted"], 24);
   EXPECT_EQ(report["label_images_missing"], 0);
+}
+
+TEST_F(WallDetectionModuleTest, WallsWhoseBestKeyFrameWasCulledMoveWithItsSurvivingNeighbour) {
+  auto module = make("segmenter: {type: dataset_labels}\n");
+  start(*module);
+  const SE3 T_drift(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d(1.0, -2.0, 0.0));
+  const auto keyframes = walk(*module, T_drift);
+  // The SLAM culled every keyframe but the first: each wall moves as that one did.
+  const nlohmann::json walls = finish(*module, 1, {keyframes.front()})["walls"];
+  EXPECT_EQ(confirmedOnRoomWalls(walls), 4);
+  EXPECT_EQ(module->report()["walls_not_carried"], 0);
 }
 
 TEST_F(WallDetectionModuleTest, FloorLabelsMakeNoWalls) {

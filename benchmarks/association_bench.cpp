@@ -75,6 +75,13 @@ std::vector<Variant> variants() {
   v.options.drift_fraction = 0.03;
   out.push_back(v);
   v = out.front();
+  v.name = "hidden_faces_compete", v.description = "a face hidden behind the best one is a rival (before 2026-12-23)";
+  v.params.hidden_faces_compete = true;
+  out.push_back(v);
+  v.name = "hidden_faces_compete_3pct", v.description = "the same with 3% drift";
+  v.options.drift_fraction = 0.03;
+  out.push_back(v);
+  v = out.front();
   v.name = "partition_guard", v.description = "walls nearer an opposed face up to 0.5 m behind the best refused";
   v.params.max_partition_m = 0.5;
   out.push_back(v);

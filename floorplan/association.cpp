@@ -7,6 +7,27 @@
 #include "floorplan/cavity_faces.hpp"
 
 namespace mvp {
+namespace {
+
+// Whether `front` hides `face` from every viewpoint on its free side: `face` faces the same way, lies
+// wholly more than `depth_m` behind it and within its extent. While `front` stands, a camera cannot have
+// seen `face`, so `face` is no rival for a wall on `front` (on floor_4 a lining 0.4 m behind the core's
+// shaft wall, 2.0 x the wall's 0.12 m + 0.1 m away, refused the shaft wall to the wall the rig fitted on
+// it all run; with the start 0.4 m off along x that error stayed to the end).
+bool hiddenBehind(const WallFace& face, const WallFace& front, double depth_m) {
+  constexpr double kExtentTolerance_m = 0.1, kSameFacingDot = 0.94;  // cos 20 deg
+  if (face.normal.dot(front.normal) < kSameFacingDot) return false;
+  const Eigen::Vector2d along = front.direction();
+  for (const Eigen::Vector2d& end : {face.p0, face.p1}) {
+    const double s = along.dot(end - front.p0);
+    if (front.signedDistance(end) > -depth_m || s < -kExtentTolerance_m || s > front.length() + kExtentTolerance_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 std::string toString(AssociationOutcome outcome) {
   switch (outcome) {
@@ -80,8 +101,13 @@ AssociationResult WallAssociator::associate(const DetectedWall& wall, double l) 
   std::sort(result.candidates.begin(), result.candidates.end(),
             [](const auto& x, const auto& y) { return x.score < y.score; });
   if (result.candidates.empty()) return result;
+  const WallFace& best_face = faces_[result.candidates.front().face_index];
+  if (!params_.hidden_faces_compete) {
+    std::erase_if(result.candidates, [&](const AssociationCandidate& c) {
+      return hiddenBehind(faces_[c.face_index], best_face, params_.hidden_face_depth_m);
+    });
+  }
   const AssociationCandidate& best = result.candidates.front();
-  const WallFace& best_face = faces_[best.face_index];
   result.gate_m = gate(best_face.wall_class, l);
   if (best.score > ceiling(best_face.wall_class)) {
     result.outcome = AssociationOutcome::AboveCeiling;

@@ -25,6 +25,8 @@ AssociationParams AssociationParams::fromConfig(const ConfigNode& node) {
   p.competitor_distance_m = node.getInRange("competitor_distance_m", p.competitor_distance_m, 0.0, kBig);
   p.competitor_angle_deg = node.getInRange("competitor_angle_deg", p.competitor_angle_deg, 0.0, 180.0);
   p.max_partition_m = node.getInRange("max_partition_m", p.max_partition_m, 0.0, 10.0);
+  p.hidden_faces_compete = node.get<bool>("hidden_faces_compete", p.hidden_faces_compete);
+  p.hidden_face_depth_m = node.getInRange("hidden_face_depth_m", p.hidden_face_depth_m, 0.0, 10.0);
   p.parallel_dot = node.getInRange("parallel_dot", p.parallel_dot, 0.0, 1.0);
   p.initial_length_m = node.getInRange("initial_length_m", p.initial_length_m, 0.0, kBig);
   p.cavity_width_m = node.getInRange("cavity_width_m", p.cavity_width_m, 0.0, 10.0);

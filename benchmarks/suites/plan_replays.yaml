@@ -24,3 +24,4 @@ configs:
   soft_persistence: ../../configs/ablations/soft_persistence.yaml
   no_band_corners: ../../configs/ablations/no_band_corners.yaml
   stiff_yaw: ../../configs/ablations/stiff_yaw.yaml
+  hidden_faces_compete: ../../configs/ablations/hidden_faces_compete.yaml

@@ -100,6 +100,34 @@ TEST(WallAssociator, CompetitorCheckRejectsWhatTheMarginAlone_accepts) {
   EXPECT_EQ(r.outcome, AssociationOutcome::SameClassCompetitor);
 }
 
+TEST(WallAssociator, AFaceHiddenBehindTheBestOneIsNoRival) {
+  // floor_4's core: the shaft wall's face (x = 0) and a lining 0.4 m behind it facing the same way; the
+  // wall fitted 0.12 m behind the shaft wall's line has the lining at 0.28 m, within 2 x 0.12 + 0.1 m.
+  // While the shaft wall stands no camera on its side sees the lining.
+  const std::vector<WallFace> faces{face(0, WallClass::Interior, {0, 4.5}, {0, 0}, {1, 0}),
+                                    face(1, WallClass::Interior, {-0.4, 4.1}, {-0.4, 2.1}, {1, 0})};
+  const DetectedWall w = wall({-0.12, 0.2}, {-0.12, 4.3}, {1, 0});
+  const AssociationResult r = WallAssociator(AssociationParams{}, faces).associate(w, 0.0);
+  ASSERT_TRUE(r.accepted()) << toString(r.outcome);
+  EXPECT_EQ(*r.face_index, 0u);
+  EXPECT_EQ(r.candidates.size(), 1u);  // the hidden face is not listed
+  AssociationParams competing;
+  competing.hidden_faces_compete = true;
+  EXPECT_EQ(WallAssociator(competing, faces).associate(w, 0.0).outcome, AssociationOutcome::SameClassCompetitor);
+  // A face behind that reaches past the best one's end is seen there: it still competes.
+  const std::vector<WallFace> longer{faces[0], face(1, WallClass::Interior, {-0.4, 6.0}, {-0.4, 2.1}, {1, 0})};
+  EXPECT_EQ(WallAssociator(AssociationParams{}, longer).associate(w, 0.0).outcome, AssociationOutcome::SameClassCompetitor);
+  // A lining 0.1 m behind, within the hidden-face depth, is told from its wall by nothing as-built
+  // offsets and fit noise do not blur: it stays a rival.
+  const std::vector<WallFace> lining{faces[0], face(1, WallClass::Interior, {-0.1, 4.1}, {-0.1, 2.1}, {1, 0})};
+  EXPECT_EQ(WallAssociator(AssociationParams{}, lining).associate(wall({-0.03, 0.2}, {-0.03, 4.3}, {1, 0}), 0.0).outcome,
+            AssociationOutcome::SameClassCompetitor);
+  // The face in front of the best one is never hidden by it: a wall on the lining's extent nearer the
+  // lining (the shaft wall perhaps not built) is refused.
+  const DetectedWall behind = wall({-0.28, 2.2}, {-0.28, 4.0}, {1, 0});
+  EXPECT_FALSE(WallAssociator(AssociationParams{}, faces).associate(behind, 0.0).accepted());
+}
+
 TEST(WallAssociator, WallBeyondTheGateHasNoCandidateUntilDriftOpensIt) {
   const WallAssociator a(AssociationParams{}, {face(0, WallClass::Interior, {0, 0}, {4, 0}, {0, 1})});
   const DetectedWall w = wall({1, 1.6}, {3, 1.6}, {0, 1});  // 1.6 m off: beyond d0 = 1 m

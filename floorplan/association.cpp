@@ -9,14 +9,15 @@
 namespace mvp {
 namespace {
 
-// Whether `front` hides `face` from every viewpoint on its free side: `face` faces the same way, lies
-// wholly more than `depth_m` behind it and within its extent. While `front` stands, a camera cannot have
+// Whether `front` hides `face` from every viewpoint on its free side: `face` faces the same way (normals
+// within `max_angle_rad`, the competitor test's angle), lies wholly more than `depth_m` behind it and within
+// its extent. While `front` stands, a camera cannot have
 // seen `face`, so `face` is no rival for a wall on `front` (on floor_4 a lining 0.4 m behind the core's
 // shaft wall, 2.0 x the wall's 0.12 m + 0.1 m away, refused the shaft wall to the wall the rig fitted on
 // it all run; with the start 0.4 m off along x that error stayed to the end).
-bool hiddenBehind(const WallFace& face, const WallFace& front, double depth_m) {
-  constexpr double kExtentTolerance_m = 0.1, kSameFacingDot = 0.94;  // cos 20 deg
-  if (face.normal.dot(front.normal) < kSameFacingDot) return false;
+bool hiddenBehind(const WallFace& face, const WallFace& front, double depth_m, double max_angle_rad) {
+  constexpr double kExtentTolerance_m = 0.1;
+  if (face.normal.dot(front.normal) < std::cos(max_angle_rad)) return false;
   const Eigen::Vector2d along = front.direction();
   for (const Eigen::Vector2d& end : {face.p0, face.p1}) {
     const double s = along.dot(end - front.p0);
@@ -102,9 +103,10 @@ AssociationResult WallAssociator::associate(const DetectedWall& wall, double l) 
             [](const auto& x, const auto& y) { return x.score < y.score; });
   if (result.candidates.empty()) return result;
   const WallFace& best_face = faces_[result.candidates.front().face_index];
+  const double max_angle = params_.competitor_angle_deg * M_PI / 180.0;
   if (!params_.hidden_faces_compete) {
     std::erase_if(result.candidates, [&](const AssociationCandidate& c) {
-      return hiddenBehind(faces_[c.face_index], best_face, params_.hidden_face_depth_m);
+      return hiddenBehind(faces_[c.face_index], best_face, params_.hidden_face_depth_m, max_angle);
     });
   }
   const AssociationCandidate& best = result.candidates.front();
@@ -117,7 +119,6 @@ AssociationResult WallAssociator::associate(const DetectedWall& wall, double l) 
     result.outcome = AssociationOutcome::RunnerUpTooClose;
     return result;
   }
-  const double max_angle = params_.competitor_angle_deg * M_PI / 180.0;
   for (std::size_t k = 1; k < result.candidates.size(); ++k) {
     const AssociationCandidate& c = result.candidates[k];
     if (faces_[c.face_index].wall_class != best_face.wall_class) continue;

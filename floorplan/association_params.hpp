@@ -33,10 +33,10 @@ struct AssociationParams {
   // choice: refuse a wall nearer to an opposed face up to this far behind the best one (the partition's
   // other side: the near face unbuilt); 0 = off.
   double max_partition_m = 0.0;
-  // choice: a face the best one hides (more than hidden_face_depth_m behind it, facing the same way,
-  // within its extent) is no rival in the runner-up and competitor tests; true restores it as one. Nearer
-  // than the depth, the two are a lining and its wall that as-built offsets and fit noise mix up (the
-  // association check's three wrong matches without the depth were 0.09-0.10 m apart).
+  // choice: a face the best one hides (more than hidden_face_depth_m behind it, facing within
+  // competitor_angle_deg of it, within its extent) is no rival in the runner-up and competitor tests; true
+  // restores it as one. Nearer than the depth, the two are a lining and its wall that as-built offsets and
+  // fit noise mix up (the association check's three wrong matches without the depth were 0.09-0.10 m apart).
   bool hidden_faces_compete = false;
   double hidden_face_depth_m = 0.2;
   // Travelled length reset: accepted exterior matches with |n_i . n_j| >= this.

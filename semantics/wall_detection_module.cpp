@@ -193,8 +193,8 @@ class WallDetectionModule : public Module {
     if (surviving.empty()) return surviving;
     std::map<std::uint64_t, SE3> deltas;
     for (const auto& [id, pose] : fit_poses_) {
-      const auto after = surviving.upper_bound(id);
-      deltas[id] = after == surviving.begin() ? after->second : std::prev(after)->second;
+      const SE3* before = latestMotionAtOrBefore(surviving, id);
+      deltas[id] = before ? *before : surviving.begin()->second;
     }
     return deltas;
   }

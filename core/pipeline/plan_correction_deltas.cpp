@@ -1,5 +1,7 @@
 #include "core/pipeline/plan_correction_deltas.hpp"
 
+#include <iterator>
+
 namespace mvp {
 
 std::map<std::uint64_t, SE3> keyframeDeltas(const PlanCorrectionMessage& correction,
@@ -11,11 +13,14 @@ std::map<std::uint64_t, SE3> keyframeDeltas(const PlanCorrectionMessage& correct
   std::map<std::uint64_t, SE3> deltas;
   if (listed.empty()) return deltas;
   for (const std::uint64_t id : keyframes) {
-    auto it = listed.upper_bound(id);
-    if (it == listed.begin()) continue;  // older than every listed keyframe
-    deltas[id] = std::prev(it)->second;
+    if (const SE3* motion = latestMotionAtOrBefore(listed, id)) deltas[id] = *motion;
   }
   return deltas;
+}
+
+const SE3* latestMotionAtOrBefore(const std::map<std::uint64_t, SE3>& motions, std::uint64_t id) {
+  const auto after = motions.upper_bound(id);
+  return after == motions.begin() ? nullptr : &std::prev(after)->second;
 }
 
 }  // namespace mvp

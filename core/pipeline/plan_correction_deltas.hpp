@@ -14,4 +14,7 @@ namespace mvp {
 std::map<std::uint64_t, SE3> keyframeDeltas(const PlanCorrectionMessage& correction,
                                             const std::vector<std::uint64_t>& keyframes);
 
+// The motion `motions` lists for the latest id <= `id`; nullptr when `id` is older than every listed id.
+const SE3* latestMotionAtOrBefore(const std::map<std::uint64_t, SE3>& motions, std::uint64_t id);
+
 }  // namespace mvp

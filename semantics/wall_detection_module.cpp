@@ -46,6 +46,7 @@ class WallDetectionModule : public Module {
       params.fail("file", "must be a file name in the run folder, got '" + file_ + "'");
     }
     label_rate_hz_ = params.getInRange<double>("label_rate_hz", 0.0, 0.0, 1000.0);
+    rescale_with_map_ = params.get<bool>("rescale_with_map", false);
   }
 
   std::vector<PortSpec> inputs() const override {
@@ -112,6 +113,7 @@ class WallDetectionModule : public Module {
             {"walls_given_up_with_their_map", walls_given_up_},
             {"walls_not_carried", walls_not_carried_},
             {"carried_through_loops", loop_carries_},
+            {"carried_through_rescales", rescale_carries_},
             {"time_labels_s", time_labels_s_},
             {"time_fitting_s", time_fitting_s_}};
   }
@@ -133,7 +135,12 @@ class WallDetectionModule : public Module {
       detector_ = std::make_unique<WallDetector>(detector_params_);
       fit_poses_.clear();
     }
+    if (!map_ || view.map != *map_) map_scale_seen_ = view.map_scale;
     map_ = view.map;
+    if (rescale_with_map_ && view.map_scale != map_scale_seen_) {
+      rescale(view.map_scale / map_scale_seen_);
+      map_scale_seen_ = view.map_scale;
+    }
     if (view.keyframe && view.loops_closed > loops_seen_) carryThroughLoops(view);
     detector_->mergePoints(view.merged_points);
     if (label_rate_hz_ <= 0.0 || !last_labelled_ || view.t - *last_labelled_ >= 0.9 / label_rate_hz_) {
@@ -177,6 +184,17 @@ class WallDetectionModule : public Module {
     detector_->carry(deltas);
     for (const auto& [id, delta] : deltas) fit_poses_[id] = delta * fit_poses_[id];
     ++loop_carries_;
+  }
+
+  // An IMU refinement rescaled the map about its origin: the walls and the keyframe poses of their fits
+  // scale with it (`rescale_with_map`). The first plan correction waits for the last refinement and
+  // otherwise takes the walls seen before it at the old scale (the demo's 1.1 % at 22 s: 4-5 cm on a
+  // wall 4 m off). Off by default: on the suite it helped the demo and two clips and cost three runs more
+  // (docs/walls.md, "Walls through the IMU's rescalings").
+  void rescale(double scale) {
+    detector_->rescale(scale);
+    for (auto& [id, pose] : fit_poses_) pose = SE3(pose.rotation(), scale * pose.translation());
+    ++rescale_carries_;
   }
 
   // How each fitted keyframe moved from its fit to `now`. One the SLAM has culled since moves as the
@@ -273,6 +291,7 @@ class WallDetectionModule : public Module {
   WallDetectorParams detector_params_;
   std::string file_;
   double label_rate_hz_ = 0.0;
+  bool rescale_with_map_ = false;
 
   const Rig* rig_ = nullptr;
   std::string output_path_;
@@ -283,6 +302,8 @@ class WallDetectionModule : public Module {
   std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
   std::size_t loops_seen_ = 0;    // the SLAM's loop corrections the walls were carried through
   std::size_t loop_carries_ = 0;
+  double map_scale_seen_ = 1.0;  // the map's scale (MapViewMessage::map_scale) the walls are at
+  std::size_t rescale_carries_ = 0;
   std::map<std::uint64_t, double> keyframe_stamps_s_;  // keyframe -> its cam0 stamp
   std::shared_ptr<const KeyFramePosesMessage> final_poses_;
   std::map<int, WallMatchMessage> matches_;  // wall id -> the plan face the plan integration matched

@@ -68,6 +68,7 @@ class WallDetector {
   bool isWallPoint(std::uint64_t point) const;
   const WallTracker& tracker() const { return tracker_; }
   void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) { tracker_.carry(delta_by_keyframe); }
+  void rescale(double scale) { tracker_.rescale(scale); }
 
  private:
   // The tracked wall's evidence of open space, with this keyframe's sight lines tallied.

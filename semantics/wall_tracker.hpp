@@ -74,6 +74,9 @@ class WallTracker {
   // Keyframes moved (world to world, by keyframe id; the plan integration): each wall moves with its
   // best-supported keyframe, as at the end of the run. Its keyframe-frame measurements stay.
   void carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe);
+  // The map's lengths multiplied by `scale` about the world origin, as an IMU refinement rescales every
+  // point and keyframe: each wall's world geometry and every keyframe-frame distance scale with it.
+  void rescale(double scale);
   std::vector<const TrackedWall*> confirmed() const;
   // Keyframes (update() calls) since `wall` was last re-fitted: 0 when the latest one re-fitted it.
   std::uint64_t keyframesSinceRefit(const TrackedWall& wall) const { return keyframes_seen_ - wall.last_update; }
@@ -103,6 +106,8 @@ const char* toString(WallState state);
 // The wall carried rigidly by `delta` (world to world, e.g. how its keyframe moved between the fit and
 // the end of the run), kept vertical: the plane and extent move, the keyframe-frame measurements stay.
 TrackedWall movedBy(const TrackedWall& wall, const SE3& delta);
+// `wall` with its world geometry scaled by `scale` about the world origin (its measurements unchanged).
+TrackedWall scaledBy(const TrackedWall& wall, double scale);
 // The measurement with the most inliers (the fit the wall's plane comes from); the wall must have one.
 const WallMeasurement& bestMeasurement(const TrackedWall& wall);
 

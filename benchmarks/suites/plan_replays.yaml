@@ -25,3 +25,4 @@ configs:
   no_band_corners: ../../configs/ablations/no_band_corners.yaml
   stiff_yaw: ../../configs/ablations/stiff_yaw.yaml
   hidden_faces_compete: ../../configs/ablations/hidden_faces_compete.yaml
+  walls_rescaled: ../../configs/ablations/walls_rescaled.yaml

@@ -575,6 +575,7 @@ void VisualInertialSlam::recordMapView(const Map& map, const RigFrame& frame, co
   view->map = map.id();
   view->inertial = viewsInertial();
   view->scale_settled = scaleSettled();
+  view->map_scale = map_scale_;
   view->T_world_imu = tracked.T_world_imu;
   view->merged_points = std::exchange(unpublished_merges_, {});
   for (std::size_t c = 0; c < tracked.points.size(); ++c) {
@@ -599,6 +600,7 @@ void VisualInertialSlam::recordKeyFrameView(const Map& map, KeyFrameId keyframe)
   map_view_->scale_settled = scaleSettled();
   map_view_->T_world_keyframe = map.keyFrame(keyframe).T_world_imu;
   map_view_->loops_closed = counters_.loops_closed;
+  map_view_->map_scale = map_scale_;
   const Eigen::Vector3d& position = map.keyFrame(keyframe).T_world_imu.translation();
   for (const MapPointId id : params_.map_view_radius_m > 0.0 ? pointsNear(map, position, params_.map_view_radius_m)
                                                               : localPoints(map)) {
@@ -864,6 +866,7 @@ bool VisualInertialSlam::rescaleByImu(Map& map, const std::vector<KeyFrameId>& c
   if (rescaleAllowed(map)) {
     applyInertialAlignment(map, chain, result);
     counters_.refined_scales.push_back(result.scale);
+    map_scale_ = map_scale_ * result.scale;
     spdlog::debug("IMU rescaling at t={:.2f} s: scale x{:.4f}", t, result.scale);
   }
   if (!observed_scale_t_) observed_scale_t_ = t;
@@ -996,6 +999,7 @@ void VisualInertialSlam::resetMap() {
   inertial_initialized_ = false;
   refinements_done_ = 0;
   map_frame_held_ = false;
+  map_scale_ = 1.0;
   scale_from_seed_ = false;
   seed_scale_unconfirmed_ = false;
   seed_unmeasured_.clear();

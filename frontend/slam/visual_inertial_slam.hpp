@@ -336,6 +336,8 @@ class VisualInertialSlam {
   std::atomic<bool> merge_pending_ = false;
   // A merged map is held in the first map's frame: the refinements no longer rescale or re-level it.
   std::atomic<bool> map_frame_held_ = false;
+  // The active map's lengths against the frame the IMU initialized it in (MapViewMessage::map_scale).
+  std::atomic<double> map_scale_ = 1.0;
   std::optional<double> first_frame_t_, metric_scale_t_, observed_scale_t_;
   // The active map was seeded across the cameras and the IMU has not observed its scale yet.
   std::atomic<bool> scale_from_seed_ = false;

@@ -329,10 +329,13 @@ TEST(MapMerging, JoinsTheMapStartedAfterALossToTheFirstWhereItRevisitsIt) {
 
 TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
   const std::string run = test::scratchDir() + "/run";
-  const nlohmann::json report = runVio(shortSequence(), run, {}, "walls.yaml");
+  const nlohmann::json report = runVio(shortSequence(), run, {"modules.walls.params.rescale_with_map=true"}, "walls.yaml");
   const nlohmann::json& walls = report["modules"]["walls"];
   EXPECT_GT(walls["keyframes_fitted"].get<std::size_t>(), 10u);
   EXPECT_EQ(walls["label_images_missing"].get<std::size_t>(), 0u);
+  // The IMU refinement 5 s after the initialization rescales a map that holds walls already: with
+  // rescale_with_map they scale with it (the SLAM's map_scale changed in its views).
+  EXPECT_GE(walls["carried_through_rescales"].get<std::size_t>(), 1u) << report["modules"]["slam"].dump();
   eval::EvaluationRequest request;
   request.dataset_dir = shortSequence();
   request.run_dir = run;

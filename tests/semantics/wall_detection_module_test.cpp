@@ -83,8 +83,10 @@ class WallDetectionModuleTest : public ::testing::Test {
   }
 
   // A walk around the room's middle, 3 frames per keyframe; every pose is `T_drift` * the true one, as
-  // a drifted SLAM world would have it. Returns the keyframes' true poses.
-  std::vector<std::pair<std::uint64_t, SE3>> walk(Module& module, const SE3& T_drift, std::uint64_t map = 1) {
+  // a drifted SLAM world would have it, with every length times `scale` (a map whose IMU refinements
+  // are still to come). Returns the keyframes' true poses.
+  std::vector<std::pair<std::uint64_t, SE3>> walk(Module& module, const SE3& T_drift, std::uint64_t map = 1,
+                                                  double scale = 1.0) {
     const Room r = room();
     std::vector<Eigen::Vector3d> viewing_sum(r.points.size(), Eigen::Vector3d::Zero());
     std::vector<std::pair<std::uint64_t, SE3>> keyframes;
@@ -92,24 +94,25 @@ class WallDetectionModuleTest : public ::testing::Test {
     for (int frame = 0; frame < 72; ++frame) {
       const double a = 2 * M_PI * frame / 72.0;
       const SE3 T_true(Eigen::Matrix3d::Identity(), Eigen::Vector3d(6 + 3.5 * std::cos(a), 4 + 2 * std::sin(a), 1.3));
+      const SE3 T_map = T_drift * SE3(T_true.rotation(), scale * T_true.translation());
       const std::int64_t stamp = 1000000000LL + frame * 100000000LL;
       writeLabels(stamp);
       auto view = std::make_shared<MapViewMessage>();
       view->t = 1.0 + 0.1 * frame;
       view->map = map;
       view->inertial = true;
-      view->T_world_imu = T_drift * T_true;
+      view->T_world_imu = T_map;
       view->stamps_ns = {stamp};
       for (std::size_t i = 0; i < r.points.size(); ++i) {
         if ((r.points[i] - T_true.translation()).norm() > 7.0) continue;
         viewing_sum[i] += (r.points[i] - T_true.translation()).normalized();  // from the camera to the point
-        view->observations.push_back({i, 0, r.on_wall[i] ? kWallPixel : kFloorPixel, T_drift * r.points[i],
+        view->observations.push_back({i, 0, r.on_wall[i] ? kWallPixel : kFloorPixel, T_drift * (scale * r.points[i]),
                                       T_drift.rotation() * viewing_sum[i].normalized()});
       }
       if (frame % 3 == 2) {
         view->keyframe = static_cast<std::uint64_t>(frame);
         view->T_world_keyframe = view->T_world_imu;
-        for (std::size_t i = 0; i < r.points.size(); ++i) view->local_points.push_back({i, T_drift * r.points[i]});
+        for (std::size_t i = 0; i < r.points.size(); ++i) view->local_points.push_back({i, T_drift * (scale * r.points[i])});
         keyframes.emplace_back(*view->keyframe, T_true);
       }
       module.process("map_view", view, out);
@@ -175,6 +178,26 @@ TEST_F(WallDetectionModuleTest, WallsWhoseBestKeyFrameWasCulledMoveWithItsSurviv
   const nlohmann::json walls = finish(*module, 1, {keyframes.front()})["walls"];
   EXPECT_EQ(confirmedOnRoomWalls(walls), 4);
   EXPECT_EQ(module->report()["walls_not_carried"], 0);
+}
+
+TEST_F(WallDetectionModuleTest, WallsSeenBeforeAnImuRescalingScaleWithTheMap) {
+  auto module = make("segmenter: {type: dataset_labels}\nrescale_with_map: true\n");
+  start(*module);
+  // The map is 10 % short until a refinement rescales it, at a keyframe view with no new points: from
+  // then on it is the truth, and the walls fitted before are carried to it.
+  const auto keyframes = walk(*module, SE3(), 1, 0.9);
+  auto view = std::make_shared<MapViewMessage>();
+  view->t = 9.0;
+  view->map = 1;
+  view->inertial = true;
+  view->stamps_ns = {-1};
+  view->keyframe = 100;
+  view->keyframe_poses = keyframes;
+  view->map_scale = 1.0 / 0.9;
+  Collector out;
+  module->process("map_view", view, out);
+  EXPECT_EQ(module->report()["carried_through_rescales"], 1);
+  EXPECT_EQ(confirmedOnRoomWalls(finish(*module, 1, keyframes)["walls"]), 4);
 }
 
 TEST_F(WallDetectionModuleTest, FloorLabelsMakeNoWalls) {

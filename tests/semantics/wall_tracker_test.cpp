@@ -167,5 +167,24 @@ TEST(WallTracker, AWallMovesRigidlyAndStaysVertical) {
   EXPECT_EQ(bestMeasurement(moved).keyframe, 5u);
 }
 
+TEST(WallTracker, ARescaledMapScalesTheWallsAndTheirMeasuredDistances) {
+  WallTracker tracker{WallTrackParams{}};
+  // The wall y = 1 from x = 0 to 4, fitted 2 m off at keyframe 7 and 1 m off at keyframe 8.
+  tracker.update(7, poseAt(2, 3, 0.0), {fit(M_PI / 2, 1.0, {0, 1}, {4, 1}, 40)});
+  tracker.update(8, poseAt(3, 2, 0.0), {fit(M_PI / 2, 1.0, {0, 1}, {4, 1}, 30)});
+  ASSERT_EQ(tracker.walls().size(), 1u);
+  // Every length of the map grows by 10 % about the world origin, as the keyframes and points do.
+  tracker.rescale(1.1);
+  const TrackedWall& wall = tracker.walls()[0];
+  EXPECT_NEAR(wall.plane.signedDistance({0, 1.1, 0}), 0.0, 1e-9);
+  EXPECT_NEAR(wall.plane.normal().y(), 1.0, 1e-12);
+  EXPECT_NEAR(std::min(wall.p0.x(), wall.p1.x()), 0.0, 1e-9);
+  EXPECT_NEAR(std::max(wall.p0.x(), wall.p1.x()), 4.4, 1e-9);
+  ASSERT_EQ(wall.measurements.size(), 2u);
+  // Seen from the rescaled keyframes (at 1.1 x their positions) the wall is where it was measured.
+  EXPECT_NEAR(wall.measurements[0].distance_body, 1.1 * (1.0 - 3.0), 1e-9);
+  EXPECT_NEAR(wall.measurements[1].distance_body, 1.1 * (1.0 - 2.0), 1e-9);
+}
+
 }  // namespace
 }  // namespace mvp

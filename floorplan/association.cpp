@@ -10,11 +10,11 @@ namespace mvp {
 namespace {
 
 // Whether `front` hides `face` from every viewpoint on its free side: `face` faces the same way (normals
-// within `max_angle_rad`, the competitor test's angle), lies wholly more than `depth_m` behind it and within
-// its extent. While `front` stands, a camera cannot have
-// seen `face`, so `face` is no rival for a wall on `front` (on floor_4 a lining 0.4 m behind the core's
-// shaft wall, 2.0 x the wall's 0.12 m + 0.1 m away, refused the shaft wall to the wall the rig fitted on
-// it all run; with the start 0.4 m off along x that error stayed to the end).
+// within `max_angle_rad`, the competitor test's angle), lies wholly more than `depth_m` behind it and
+// within its extent. While `front` stands, a camera cannot have seen `face`, so `face` is no rival for a
+// wall on `front` (on floor_4 a lining 0.4 m behind the core's shaft wall, 2.0 x the wall's 0.12 m + 0.1 m
+// away, refused the shaft wall to the wall the rig fitted on it all run; with the start 0.4 m off along x
+// that error stayed to the end).
 bool hiddenBehind(const WallFace& face, const WallFace& front, double depth_m, double max_angle_rad) {
   constexpr double kExtentTolerance_m = 0.1;
   if (face.normal.dot(front.normal) < std::cos(max_angle_rad)) return false;

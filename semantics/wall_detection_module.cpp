@@ -14,7 +14,8 @@
 // (walls.json) in the run folder.
 //
 // Keys: segmenter {type, classes, ...} (see segmenter.hpp), labels {..}, fit {..}, track {..},
-// local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame).
+// local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame),
+// rescale_with_map (scale the walls with the SLAM's IMU rescalings; off).
 #include <chrono>
 #include <cmath>
 #include <filesystem>

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 #include "core/geometry/pose4dof.hpp"
 
@@ -15,25 +14,6 @@ Eigen::Vector2d horizontalNormal(const VerticalPlane& plane) { return plane.norm
 std::pair<double, double> interval(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& along) {
   const double a = along.dot(p0), b = along.dot(p1);
   return {std::min(a, b), std::max(a, b)};
-}
-
-// `wall` with every world point mapped by `map` (an isometry or a similarity of the horizontal plane
-// taking normals by `turn`): the plane through the mapped middle, the ends projected onto it.
-TrackedWall mapped(const TrackedWall& wall, const Eigen::Matrix3d& turn,
-                   const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& map) {
-  TrackedWall moved = wall;
-  const auto move = [&](const Eigen::Vector2d& p) { return map(Eigen::Vector3d(p.x(), p.y(), 0.0)); };
-  const Eigen::Vector3d p0 = move(wall.p0), p1 = move(wall.p1);
-  moved.plane = VerticalPlane::throughPoint(turn * wall.plane.normal(), 0.5 * (p0 + p1));
-  const Eigen::Vector2d n = horizontalNormal(moved.plane);
-  const Eigen::Vector2d along(-n.y(), n.x());
-  const Eigen::Vector2d foot = moved.plane.distance * n;
-  moved.p0 = foot + along.dot(p0.head<2>()) * along;
-  moved.p1 = foot + along.dot(p1.head<2>()) * along;
-  for (auto* points : {&moved.sight_lines.through, &moved.sight_lines.ending}) {
-    for (Eigen::Vector2d& p : *points) p = move(p).head<2>();
-  }
-  return moved;
 }
 
 }  // namespace
@@ -222,13 +202,31 @@ void WallTracker::rescale(double scale) {
 }
 
 TrackedWall movedBy(const TrackedWall& wall, const SE3& delta) {
-  return mapped(wall, delta.rotation(), [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(delta * p); });
+  TrackedWall moved = wall;
+  const auto move = [&](const Eigen::Vector2d& p) { return Eigen::Vector3d(delta * Eigen::Vector3d(p.x(), p.y(), 0.0)); };
+  const Eigen::Vector3d p0 = move(wall.p0), p1 = move(wall.p1);
+  moved.plane = VerticalPlane::throughPoint(delta.rotation() * wall.plane.normal(), 0.5 * (p0 + p1));
+  const Eigen::Vector2d n = horizontalNormal(moved.plane);
+  const Eigen::Vector2d along(-n.y(), n.x());
+  const Eigen::Vector2d foot = moved.plane.distance * n;
+  moved.p0 = foot + along.dot(p0.head<2>()) * along;
+  moved.p1 = foot + along.dot(p1.head<2>()) * along;
+  for (auto* points : {&moved.sight_lines.through, &moved.sight_lines.ending}) {
+    for (Eigen::Vector2d& p : *points) p = move(p).head<2>();
+  }
+  return moved;
 }
 
 TrackedWall scaledBy(const TrackedWall& wall, double scale) {
-  TrackedWall scaled = mapped(wall, Eigen::Matrix3d::Identity(), [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(scale * p); });
-  scaled.z_min = scale * wall.z_min;
-  scaled.z_max = scale * wall.z_max;
+  TrackedWall scaled = wall;  // about the origin the plane keeps its azimuth
+  scaled.plane.distance *= scale;
+  scaled.p0 *= scale;
+  scaled.p1 *= scale;
+  scaled.z_min *= scale;
+  scaled.z_max *= scale;
+  for (auto* points : {&scaled.sight_lines.through, &scaled.sight_lines.ending}) {
+    for (Eigen::Vector2d& p : *points) p *= scale;
+  }
   return scaled;
 }
 

@@ -76,9 +76,9 @@ struct MapViewMessage : Message {
   // Loop corrections the SLAM had written back when it made this view: one more moved keyframes all
   // over the map, and a follower that placed things by keyframe poses moves them with the keyframes.
   std::size_t loops_closed = 0;
-  // Lengths of this map's frame against its first inertial one: each IMU refinement that rescaled the
-  // map multiplied it by its scale. A follower that keeps lengths measured in the map (walls relative to
-  // their keyframes) scales them by the ratio when it changes.
+  // Lengths of this map's frame against the frame the IMU initialized it in: each IMU rescaling of the
+  // map (about its origin) multiplied it by its scale. A follower that keeps geometry measured in the map
+  // (the wall module's walls) scales it by the ratio when it changes.
   double map_scale = 1.0;
 };
 

@@ -6,12 +6,16 @@ markdown table; finished runs are kept, so an interrupted benchmark resumes.
 
   python3 scripts/plan_benchmark.py [--suite benchmarks/suites/plan_replays.yaml] [--configs full,no_plan]
       [--scenarios a,b] [--build build] [--cache ~/.cache/mvp-slam/vio] [--out benchmarks/results/plan_replays]
-      [--deterministic] [--seeds 1,2,3]
+      [--deterministic] [--seeds 1,2,3] [--perturb-pixel-sigma 0.999,1.001]
 
 --deterministic runs single-threaded (pipeline.threads 0): repeatable, and independent of what else the
 machine runs (threaded runs on a loaded machine map less); run folders get a __deterministic suffix.
 --seeds renders each scenario with each simulator seed (appearance, as-built deviations, sensor noise);
 seed 1 is the scenarios' own, the others are rendered into <scenario>__seed<N> and their runs named so.
+--perturb-pixel-sigma runs every config again with the local BA's pixel sigma at each value (the configs
+leave it at 1 px; run folders get a __px<value> suffix): replicates a thousandth apart are the same
+estimator, so their spread is the run-to-run noise a difference between configs has to exceed (a tour's
+SLAM-task APE moves by centimetres between them).
 """
 import argparse
 import json
@@ -19,6 +23,9 @@ import pathlib
 import sys
 
 from benchmark_support import DEFAULT_CACHE, ROOT, dataset, fmt, load_suite, run, write_results
+
+
+PIXEL_SIGMA_KEY = "modules.slam.params.slam.local_ba.pixel_sigma"
 
 
 def run_and_score(binary, config, data, run_dir, clip_s, mode):
@@ -48,6 +55,20 @@ def rendered(data):
     return {key: scenario.get(key) for key in ("seed", "duration_s", "frames", "doors_cut", "triangles")}
 
 
+def spread_table(rows, configs):
+    """Per scenario, seed and config: the lowest and highest APE over the pixel-sigma replicates."""
+    lines = ["", "Spread over the replicates, APE 2D plan min-max / APE 3D min-max (m):", "",
+             "| scenario | seed | " + " | ".join(configs) + " |", "|---|---:|" + "---:|" * len(configs)]
+    for scenario, seed in dict.fromkeys((r["scenario"], r["seed"]) for r in rows):
+        cells = []
+        for name in configs:
+            chosen = [r for r in rows if (r["scenario"], r["seed"], r["config"]) == (scenario, seed, name)]
+            e2, e3 = ([r[key] for r in chosen] for key in ("ape_2d_rmse_m", "ape_3d_rmse_m"))
+            cells.append(f"{fmt(min(e2))}-{fmt(max(e2))} / {fmt(min(e3))}-{fmt(max(e3))}")
+        lines.append(f"| {scenario} | {seed} | " + " | ".join(cells) + " |")
+    return lines
+
+
 def mean(values):
     values = [v for v in values if v is not None]
     return sum(values) / len(values) if values else None
@@ -63,6 +84,8 @@ def main():
     parser.add_argument("--out", default=str(ROOT / "benchmarks/results/plan_replays"))
     parser.add_argument("--deterministic", action="store_true", help="single-threaded, repeatable runs")
     parser.add_argument("--seeds", default="1", help="comma-separated simulator seeds (1: the scenarios' own)")
+    parser.add_argument("--perturb-pixel-sigma", default="",
+                        help="comma-separated local-BA pixel sigmas to replicate every run with (noise floor)")
     args = parser.parse_args()
 
     suite_path = pathlib.Path(args.suite).resolve()
@@ -75,15 +98,20 @@ def main():
     suffix = "__deterministic" if args.deterministic else ""
 
     seeds = [int(s) for s in args.seeds.split(",")]
+    pixel_sigmas = [None] + [float(v) for v in args.perturb_pixel_sigma.split(",") if v]
     rows = []
     for seed in seeds:
         for scenario in scenarios:
             data = dataset(binary, cache, scenario, None if seed == 1 else seed)
             seeded = scenario if seed == 1 else f"{scenario}__seed{seed}"
             for name, config in configs.items():
-                run_dir = cache / "runs" / f"{seeded}__plan_{name}_{suite['clip_s']}s{suffix}"
-                rows.append({"scenario": scenario, "seed": seed, "config": name, "dataset": rendered(data),
-                             **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode)})
+                for sigma in pixel_sigmas:
+                    replicate = "" if sigma is None else f"__px{sigma:g}"
+                    perturb = [] if sigma is None else ["--set", f"{PIXEL_SIGMA_KEY}={sigma:g}"]
+                    run_dir = cache / "runs" / f"{seeded}__plan_{name}_{suite['clip_s']}s{suffix}{replicate}"
+                    rows.append({"scenario": scenario, "seed": seed, "config": name, "pixel_sigma": sigma,
+                                 "dataset": rendered(data),
+                                 **run_and_score(binary, config, data, run_dir, suite["clip_s"], mode + perturb)})
 
     keys = ("ape_2d_rmse_m", "ape_3d_rmse_m", "score_localization", "score_slam", "coverage")
     def means(**where):
@@ -96,14 +124,18 @@ def main():
     # Per scenario over its seeds: the issue judges the SLAM task per sequence type.
     per_scenario = {scenario: {name: means(config=name, scenario=scenario) for name in configs} for scenario in scenarios}
     result = {"suite": str(suite_path.relative_to(ROOT)), "clip_s": suite["clip_s"], "deterministic": args.deterministic,
-              "seeds": seeds, "runs": rows, "mean": summary, "mean_per_seed": per_seed, "mean_per_scenario": per_scenario}
+              "seeds": seeds, "pixel_sigmas": pixel_sigmas, "runs": rows, "mean": summary, "mean_per_seed": per_seed, "mean_per_scenario": per_scenario}
     lines = [f"Suite `{result['suite']}`, first {suite['clip_s']} s of each scenario, "
              f"{'deterministic (pipeline.threads 0)' if args.deterministic else 'threaded (as shipped)'}, "
-             f"simulator seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}, one run each:", "",
+             f"simulator seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}, "
+             + ("one run each:" if len(pixel_sigmas) == 1 else
+                f"{len(pixel_sigmas)} runs each (local-BA pixel sigma as configured, "
+                + ", ".join(f"{v:g}" for v in pixel_sigmas[1:]) + " px):"), "",
              "| scenario | seed | config | coverage | APE 2D plan (m) | Loc. score | APE 3D (m) | SLAM score | matching P / R | committed | KF moved | RTF |",
              "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append(f"| {r['scenario']} | {r['seed']} | {r['config']} | {100 * r['coverage']:.1f} % | {fmt(r['ape_2d_rmse_m'])} | "
+        config_label = r["config"] if r["pixel_sigma"] is None else f"{r['config']} px {r['pixel_sigma']:g}"
+        lines.append(f"| {r['scenario']} | {r['seed']} | {config_label} | {100 * r['coverage']:.1f} % | {fmt(r['ape_2d_rmse_m'])} | "
                      f"{fmt(r['score_localization'], 1)} | {fmt(r['ape_3d_rmse_m'])} | {fmt(r['score_slam'], 1)} | "
                      f"{fmt(r['matching_precision'], 2)} / {fmt(r['matching_recall'], 2)} | {r['committed']} | "
                      f"{r['keyframes_moved']} | {r['realtime_factor']:.2f} |")
@@ -119,6 +151,8 @@ def main():
         for scenario, by_config in per_scenario.items():
             lines.append(f"| {scenario} | " + " | ".join(f"{fmt(s['ape_2d_rmse_m'])} / {fmt(s['ape_3d_rmse_m'])}"
                                                        for s in by_config.values()) + " |")
+    if len(pixel_sigmas) > 1:
+        lines += spread_table(rows, configs)
     write_results(args.out, result, lines)
     return 0
 

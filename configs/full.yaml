@@ -7,7 +7,7 @@ base: walls.yaml
 modules:
   # The plan integration keeps the wall module's earlier operating point (local-map views, 20 points per
   # segment split at every gap over 0.6 m, no view-angle tests, no occlusion check across keyframes, no
-  # crossing test, labels of fused points lost, new points withheld): with the new one (walls.yaml) its matches on the e2e
+  # crossing test, no photometric check, labels of fused points lost, new points withheld): with the new one (walls.yaml) its matches on the e2e
   # short sequence were all right, yet the write-back left the plan-frame APE 2 cm worse than without
   # the plan, where the earlier walls improve it by 2.5 cm. That is issue 11's write-back problem
   # (docs/walls.md).
@@ -24,6 +24,7 @@ modules:
       fit: {min_inliers: 20, max_gap_m: 0.6, max_closed_gap_m: 0.6, max_view_angle_deg: 90, max_incidence_deg: 90}
       occlusion: {across_keyframes: false}
       crossing: {enabled: false}
+      photometric: {enabled: false}
   - name: plan
     type: plan_integration
     params:

@@ -16,3 +16,7 @@ modules:
       segmenter: {type: dataset_labels}
       file: walls.json
       label_rate_hz: 0   # every tracked frame
+      # Fits cut where the keyframes' images say they leave their plane (a door, a corner), and walls
+      # trimmed where their stretches end in open space (docs/walls.md).
+      photometric: {enabled: true}
+      occlusion: {trim_open_ends: true}

@@ -17,6 +17,7 @@
 // local_radius_m (see wall_detector.hpp), file, label_rate_hz (0 = every tracked frame),
 // rescale_with_map (scale the walls with the SLAM's IMU rescalings; off).
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -54,7 +55,7 @@ class WallDetectionModule : public Module {
     std::vector<PortSpec> ports{port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses"),
                                 port<PlanCorrectionMessage>("plan_correction", true),
                                 port<WallMatchMessage>("wall_matches", true)};
-    if (segmenter_->needsImages()) ports.push_back(port<ImageMessage>("image"));
+    if (segmenter_->needsImages() || detector_params_.photometric.enabled) ports.push_back(port<ImageMessage>("image"));
     return ports;
   }
 
@@ -107,6 +108,10 @@ class WallDetectionModule : public Module {
             {"walls_rejected_seen_through", detector_ ? detector_->wallsRejected() : 0},
             {"walls_rejected_crossing", detector_ ? detector_->wallsCrossingStronger() : 0},
             {"walls_split_at_doorways", detector_ ? detector_->wallsSplitAtDoorways() : 0},
+            {"walls_trimmed_at_open_ends", detector_ ? detector_->wallsTrimmedAtOpenEnds() : 0},
+            {"fits_photo_judged", detector_ ? detector_->fitsPhotoJudged() : 0},
+            {"fits_photo_dropped", detector_ ? detector_->fitsPhotoDropped() : 0},
+            {"fits_photo_cut", detector_ ? detector_->fitsPhotoCut() : 0},
             {"local_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(local_points_) / keyframes_fitted_ : 0.0},
             {"wall_points_per_keyframe", keyframes_fitted_ ? static_cast<double>(wall_points_) / keyframes_fitted_ : 0.0},
             {"walls_written", walls_written_},
@@ -120,7 +125,8 @@ class WallDetectionModule : public Module {
   }
 
  private:
-  // A model segments pixels: the images wait here for the map_view of their frame, which comes after them.
+  // A model segments pixels, the photometric check samples them: the images wait here for the map_view
+  // of their frame, which comes after them.
   void keepImage(const ImageMessage& image) {
     images_[{image.t_ns, image.camera}] = image.image;
     while (images_.size() > 8 * rig_->cameras.size()) images_.erase(images_.begin());
@@ -135,6 +141,7 @@ class WallDetectionModule : public Module {
       walls_given_up_ += detector_->tracker().walls().size();
       detector_ = std::make_unique<WallDetector>(detector_params_);
       fit_poses_.clear();
+      photo_views_.clear();
     }
     if (!map_ || view.map != *map_) map_scale_seen_ = view.map_scale;
     map_ = view.map;
@@ -261,14 +268,50 @@ class WallDetectionModule : public Module {
       const SE3 T_world_cam = view.T_world_keyframe * rig_->cameras[static_cast<std::size_t>(o.camera)].T_imu_cam;
       sight_lines.push_back({T_world_cam.translation(), o.position_w});
     }
+    std::optional<PhotoView> photo;
+    std::vector<const PhotoView*> recent;
+    if (detector_params_.photometric.enabled) {
+      photo = photoView(view, sight_lines);
+      followKeyframes(view);
+      for (const PhotoView& earlier : photo_views_) recent.push_back(&earlier);
+    }
     fits_ += detector_->keyframe(*view.keyframe, view.T_world_keyframe, view.T_world_keyframe.translation(), points,
-                                 sight_lines).size();
+                                 sight_lines, photo ? &*photo : nullptr, recent).size();
+    if (photo) {
+      photo_views_.push_back(std::move(*photo));
+      while (photo_views_.size() > static_cast<std::size_t>(detector_params_.photometric.window_keyframes)) photo_views_.pop_front();
+    }
     local_points_ += points.size();
     for (const MapPointPosition& p : points) wall_points_ += detector_->isWallPoint(p.point);
     fit_poses_[*view.keyframe] = view.T_world_keyframe;
     keyframe_stamps_s_[*view.keyframe] = view.t - rig_->cameras.front().time_shift_s;  // the trajectory's clock
     ++keyframes_fitted_;
     time_fitting_s_ += secondsSince(started);
+  }
+
+  // The keyframe's smoothed images, camera by camera, with what it saw (its frame's sight lines).
+  PhotoView photoView(const MapViewMessage& view, std::vector<SightLine> sight_lines) const {
+    PhotoView photo{*view.keyframe, view.T_world_keyframe, {}, std::move(sight_lines)};
+    for (std::size_t c = 0; c < rig_->cameras.size(); ++c) {
+      const RigCamera& camera = rig_->cameras[c];
+      PhotoCamera photo_camera{camera.model, camera.T_imu_cam, camera.valid_mask, {}};
+      if (c < view.stamps_ns.size()) {
+        const auto it = images_.find({view.stamps_ns[c], static_cast<int>(c)});
+        if (it != images_.end()) photo_camera.image = photoImage(it->second, detector_params_.photometric);
+      }
+      photo.cameras.push_back(std::move(photo_camera));
+    }
+    return photo;
+  }
+
+  // The earlier keyframes' images at their current poses (the local BA moved them since, as it moved
+  // the points the fits use); one the SLAM culled keeps its last pose: its images are as good.
+  void followKeyframes(const MapViewMessage& view) {
+    const std::map<std::uint64_t, SE3> now(view.keyframe_poses.begin(), view.keyframe_poses.end());
+    for (PhotoView& earlier : photo_views_) {
+      const auto it = now.find(earlier.keyframe);
+      if (it != now.end()) earlier.T_world_body = it->second;
+    }
   }
 
   // Each wall moved with its best-supported keyframe from the fit to the final estimate.
@@ -301,6 +344,7 @@ class WallDetectionModule : public Module {
   std::optional<double> last_labelled_;
   std::map<std::pair<std::int64_t, int>, cv::Mat> images_;  // (stamp, camera), oldest first
   std::map<std::uint64_t, SE3> fit_poses_;  // keyframe -> its pose when its walls were fitted
+  std::deque<PhotoView> photo_views_;        // the last keyframes' images, for the photometric check
   std::size_t loops_seen_ = 0;    // the SLAM's loop corrections the walls were carried through
   std::size_t loop_carries_ = 0;
   double map_scale_seen_ = 1.0;  // the map's scale (MapViewMessage::map_scale) the walls are at

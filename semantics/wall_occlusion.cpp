@@ -41,6 +41,9 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   p.door_min_m = node.getInRange<double>("door_min_m", p.door_min_m, 0.0, 100.0);
   p.door_min_open = node.getInRange<int>("door_min_open", p.door_min_open, 1, 1000000);
   p.door_min_piece_m = node.getInRange<double>("door_min_piece_m", p.door_min_piece_m, 0.0, 1000.0);
+  p.trim_open_ends = node.get<bool>("trim_open_ends", p.trim_open_ends);
+  p.trim_min_m = node.getInRange<double>("trim_min_m", p.trim_min_m, 0.0, 100.0);
+  p.trim_min_open = node.getInRange<int>("trim_min_open", p.trim_min_open, 1, 1000000);
   return p;
 }
 
@@ -111,6 +114,29 @@ std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, 
     begin = end;
   }
   return best;
+}
+
+std::pair<double, double> openEnds(const std::string& stretches, double length_m, const WallOcclusionParams& params) {
+  if (!params.enabled || !params.across_keyframes || !params.trim_open_ends) return {0.0, 0.0};
+  // The run before the first solid stretch, from one end: its length (the last stretch may be short) and
+  // its open stretches.
+  const auto endRun = [&](auto begin, auto end) -> double {
+    const auto solid = std::find(begin, end, 's');
+    const auto open = std::count(begin, solid, 'o');
+    const double run = std::min(length_m, static_cast<double>(solid - begin) * params.bin_m);
+    return open >= params.trim_min_open && run >= params.trim_min_m ? run : 0.0;
+  };
+  const std::size_t bins = stretches.size();
+  double at_p0 = endRun(stretches.begin(), stretches.end());
+  // Counted from p1 the first stretch is the short remainder of length_m, not a whole bin_m.
+  double at_p1 = endRun(stretches.rbegin(), stretches.rend());
+  if (at_p1 > 0.0 && bins > 0) at_p1 = std::max(0.0, at_p1 - (static_cast<double>(bins) * params.bin_m - length_m));
+  if (length_m - at_p0 - at_p1 < params.door_min_piece_m) {
+    // Both would leave too little: the longer alone, if that leaves enough.
+    if (at_p0 >= at_p1) at_p1 = 0.0; else at_p0 = 0.0;
+    if (length_m - at_p0 - at_p1 < params.door_min_piece_m) return {0.0, 0.0};
+  }
+  return {at_p0, at_p1};
 }
 
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,

@@ -46,6 +46,13 @@ struct WallOcclusionParams {
   double door_min_m = 0.75;
   int door_min_open = 2;
   double door_min_piece_m = 1.0;
+  // A tracked wall whose stretches end in open space is trimmed there: a run at either end without solid
+  // stretches, at least trim_min_m long and holding at least trim_min_open open ones, is cut off, unless
+  // less than door_min_piece_m would be left. A fit that bridged a door at the end of a wall, or ran on
+  // past its corner, left the tracked extent (the union of its re-fits) long.
+  bool trim_open_ends = false;
+  double trim_min_m = 0.5;
+  int trim_min_open = 2;
 
   static WallOcclusionParams fromConfig(const ConfigNode& node);
 };
@@ -81,6 +88,9 @@ struct Doorway {
   std::size_t begin = 0, end = 0;  // its stretches, [begin, end)
 };
 std::optional<Doorway> doorwayIn(const std::string& stretches, double length_m, const WallOcclusionParams& params);
+// How much of the stretches of a wall length_m long to cut off at its p0 end and at its p1 end
+// (trim_open_ends), metres; zero where it does not end in open space.
+std::pair<double, double> openEnds(const std::string& stretches, double length_m, const WallOcclusionParams& params);
 // True when a tracked wall's tally over keyframes says it is open space along most of the segment p0-p1.
 bool isSeenThroughOverKeyframes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                 const SightLineTally& tally, const WallOcclusionParams& params);

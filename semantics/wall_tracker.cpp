@@ -185,6 +185,23 @@ std::size_t WallTracker::splitAtDoorways(const std::function<std::optional<Doorw
   return split;
 }
 
+std::size_t WallTracker::trimEnds(const std::function<std::pair<double, double>(const TrackedWall&)>& open_ends,
+                                  const std::function<std::string(const TrackedWall&)>& stretches) {
+  std::size_t trimmed = 0;
+  for (TrackedWall& wall : walls_) {
+    if (wall.state == WallState::Rejected) continue;
+    const auto [at_p0, at_p1] = open_ends(wall);
+    if (at_p0 <= 0.0 && at_p1 <= 0.0) continue;
+    const double length = (wall.p1 - wall.p0).norm();
+    const Eigen::Vector2d start = wall.p0, u = (wall.p1 - wall.p0) / length;
+    wall.p0 = start + at_p0 * u;
+    wall.p1 = start + (length - at_p1) * u;
+    wall.stretches = stretches(wall);
+    ++trimmed;
+  }
+  return trimmed;
+}
+
 void WallTracker::carry(const std::map<std::uint64_t, SE3>& delta_by_keyframe) {
   for (TrackedWall& wall : walls_) {
     const auto it = delta_by_keyframe.find(bestMeasurement(wall).keyframe);

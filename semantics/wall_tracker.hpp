@@ -88,6 +88,11 @@ class WallTracker {
   // lines and the stretches go with the piece they met, and the piece more lines ended on keeps the id.
   // Returns how many walls were split.
   std::size_t splitAtDoorways(const std::function<std::optional<Doorway>(const TrackedWall&)>& doorway);
+  // Shortens every wall not rejected by what `open_ends` says to cut off at its p0 and p1 ends (metres):
+  // a wall does not run on into open space. Its sight lines stay (a re-fit that extends it again meets
+  // them at the next judgement) and `stretches` gives its stretches anew. Returns how many walls were trimmed.
+  std::size_t trimEnds(const std::function<std::pair<double, double>(const TrackedWall&)>& open_ends,
+                       const std::function<std::string(const TrackedWall&)>& stretches);
 
  private:
   bool sameWall(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,

@@ -336,6 +336,8 @@ TEST(WallDetection, FindsWallsOfTheShortSequenceInThePlanFrame) {
   // The IMU refinement 5 s after the initialization rescales a map that holds walls already: with
   // rescale_with_map they scale with it (the SLAM's map_scale changed in its views).
   EXPECT_GE(walls["carried_through_rescales"].get<std::size_t>(), 1u) << report["modules"]["slam"].dump();
+  // The photometric check had the keyframes' images of the fits to judge.
+  EXPECT_GT(walls["fits_photo_judged"].get<std::size_t>(), 0u) << walls.dump(1);
   eval::EvaluationRequest request;
   request.dataset_dir = shortSequence();
   request.run_dir = run;

@@ -121,5 +121,22 @@ TEST(WallOcclusion, ADoorwayNeedsOpenStretchesBetweenTwoSolidPieces) {
   EXPECT_FALSE(doorwayIn("ssss" "s.oo" "ssss" "ss", 3.5, params));
 }
 
+TEST(WallOcclusion, AWallThatEndsInOpenSpaceIsTrimmedThere) {
+  WallOcclusionParams params;
+  params.trim_open_ends = true;  // >= 0.5 m without solid stretches at an end, 2 of them open, >= 1 m left
+  const auto [p0_cut, p1_cut] = openEnds("o.o" "sssssss" "oo", 2.9, params);
+  EXPECT_DOUBLE_EQ(p0_cut, 0.75);
+  EXPECT_NEAR(p1_cut, 0.4, 1e-12);  // the last stretch is the 0.15 m left of 2.9 m
+  EXPECT_EQ(openEnds("sssssss" "o.", 2.25, params), std::make_pair(0.0, 0.0));    // one open stretch: no evidence
+  EXPECT_EQ(openEnds("ssssss" "..oo", 2.5, params).second, 1.0);                  // stretches without evidence go with the run
+  EXPECT_EQ(openEnds("oooo" "ss", 1.5, params), std::make_pair(0.0, 0.0));       // 0.5 m would be left
+  // Both ends would leave too little: the longer run alone, when that leaves enough.
+  const auto longer = openEnds("oooo" "sss" "oo", 2.25, params);
+  EXPECT_DOUBLE_EQ(longer.first, 1.0);
+  EXPECT_DOUBLE_EQ(longer.second, 0.0);
+  params.trim_open_ends = false;
+  EXPECT_EQ(openEnds("o.o" "sssssss" "oo", 2.9, params), std::make_pair(0.0, 0.0));
+}
+
 }  // namespace
 }  // namespace mvp

@@ -148,6 +148,27 @@ TEST(WallTracker, SplitsAWallAtADoorwayAndTheRefitsOfOnePieceStayWithIt) {
   EXPECT_EQ(tracker.walls()[1].measurements.size(), 4u);
 }
 
+TEST(WallTracker, TrimsAWallAtItsOpenEndsAndKeepsItsSightLines) {
+  // The wall x = 2 from y = 0 to 4, its last metre past the corner it ended at.
+  WallTracker tracker{WallTrackParams{}};
+  for (std::uint64_t kf = 1; kf <= 3; ++kf) tracker.update(kf, poseAt(0, 0, 0), {fit(0.0, 2.0, {2, 0}, {2, 4}, 40)});
+  tracker.judge([](TrackedWall& wall) {
+    wall.sight_lines.ending = {{2, 1.0}, {2, 2.0}};
+    wall.sight_lines.through = {{2, 3.5}, {2, 3.6}};
+    return false;
+  });
+  const auto trimmed = tracker.trimEnds([](const TrackedWall&) { return std::make_pair(0.25, 1.0); },
+                                        [](const TrackedWall& w) { return std::to_string((w.p1 - w.p0).norm()); });
+  EXPECT_EQ(trimmed, 1u);
+  const TrackedWall& wall = tracker.walls()[0];
+  EXPECT_NEAR(wall.p0.y(), 0.25, 1e-12);
+  EXPECT_NEAR(wall.p1.y(), 3.0, 1e-12);
+  EXPECT_EQ(wall.stretches, std::to_string(2.75));  // given anew for the trimmed extent
+  EXPECT_EQ(wall.sight_lines.through.size(), 2u);    // a re-fit that extends it again meets them
+  EXPECT_EQ(tracker.trimEnds([](const TrackedWall&) { return std::make_pair(0.0, 0.0); },
+                             [](const TrackedWall&) { return std::string(); }), 0u);
+}
+
 TEST(WallTracker, AWallMovesRigidlyAndStaysVertical) {
   TrackedWall wall;
   wall.plane = {M_PI / 2, 0.0};  // y = 0, facing +y

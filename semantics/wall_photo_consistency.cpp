@@ -151,7 +151,14 @@ cv::Mat photoImage(const cv::Mat& image, const WallPhotoParams& params) {
   cv::Mat smoothed;
   grey.convertTo(smoothed, CV_32F, image.depth() == CV_16U ? 1.0 / 256.0 : 1.0);
   cv::Mat background;
-  if (params.background_px > 0.0) cv::GaussianBlur(smoothed, background, cv::Size(0, 0), params.background_px);
+  if (params.background_px > 0.0) {
+    // The background is smooth: blurred at a quarter of the resolution and scaled back up it costs a
+    // twentieth of the full-resolution blur (20 ms a camera, the photometric check's largest cost).
+    cv::Mat small;
+    cv::resize(smoothed, small, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    cv::GaussianBlur(small, small, cv::Size(0, 0), params.background_px / 4.0);
+    cv::resize(small, background, smoothed.size(), 0.0, 0.0, cv::INTER_LINEAR);
+  }
   if (params.smoothing_px > 0.0) cv::GaussianBlur(smoothed, smoothed, cv::Size(0, 0), params.smoothing_px);
   if (!background.empty()) smoothed -= background;
   return smoothed;

@@ -195,13 +195,14 @@ std::string photoStretches(const FittedWall& wall, const PhotoView& view, const 
   const int cells = std::max(1, static_cast<int>(std::ceil((wall.z_max - wall.z_min) / params.cell_height_m - 1e-9)));
   const double cell_height = (wall.z_max - wall.z_min) / cells;
   std::string stretches(bins, '.');
+  std::vector<Eigen::Vector3d> grid;  // one cell's sample points, reused cell after cell
   std::vector<std::optional<float>> in_view, in_partner;
   for (std::size_t bin = 0; bin < bins; ++bin) {
     const double a0 = frame.begin + bin * params.bin_m, a1 = std::min(frame.end, a0 + params.bin_m);
     int consistent = 0, inconsistent = 0;
     for (int cell = 0; cell < cells; ++cell) {
       const double z0 = wall.z_min + cell * cell_height, z1 = z0 + cell_height;
-      std::vector<Eigen::Vector3d> grid;
+      grid.clear();
       for (double a = a0 + 0.5 * params.sample_step_m; a < a1; a += params.sample_step_m) {
         for (double z = z0 + 0.5 * params.sample_step_m; z < z1; z += params.sample_step_m) grid.push_back(frame.at(a, z));
       }

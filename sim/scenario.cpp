@@ -77,6 +77,7 @@ TourParams readTour(const ConfigNode& n) {
   t.camera_height_m = n.getInRange("camera_height_m", t.camera_height_m, 0.3, 2.5);
   t.camera_pitch_deg = n.getInRange("camera_pitch_deg", t.camera_pitch_deg, -60.0, 60.0);
   t.clearance_m = n.getInRange("clearance_m", t.clearance_m, 0.2, 2.0);
+  t.outline_gap_m = n.getInRange("outline_gap_m", t.outline_gap_m, 0.5, 20.0);
   t.seed = readSeed(n, "seed", 0);
   for (const ConfigNode& f : n.list("fast_turns", true)) {
     FastTurn turn;

@@ -52,6 +52,9 @@ struct TourParams {
   double camera_height_m = 1.25;
   double camera_pitch_deg = 20.0; // cam0 optical axis above the horizon (the Hilti runs: ~20 deg)
   double clearance_m = 0.5;       // minimum distance of the path from walls
+  // Openings of the building's outline narrower than this are closed when telling inside from outside
+  // (facades drawn with open windows, ~2 m); a level open by a vehicle ramp needs more.
+  double outline_gap_m = 3.0;
   std::uint64_t seed = 0;         // 0: the scenario seed
   std::vector<FastTurn> fast_turns;
 };

@@ -15,21 +15,41 @@ constexpr double kCell_m = 0.1;
 constexpr double kRate_hz = 100.0;
 constexpr double kWallCrossingCost = 40.0;   // a door through a thin wall costs like a 4 m detour
 constexpr double kMaxCrossableWall_m = 0.35; // thicker walls (facade, cores) are never crossed
-// Facades drawn with their windows open (Hilti's masks_with_windows) are piers with ~2 m gaps; closed over
-// this width they separate the building from the outside again.
-constexpr double kFacadeGapClosing_m = 3.0;
 
 struct Grid {
   int cols = 0, rows = 0;
   Eigen::Vector2d lo;
   cv::Mat free_distance;   // m to the nearest wall, for free cells inside the building
   cv::Mat crossable;       // thin-wall cells a door may be cut through
+  // Wall cells whose run of wall cells along x (along y) is no longer than a crossable wall: a walk
+  // crosses a wall straight through its thickness, never lengthwise inside it.
+  cv::Mat thin_along_x, thin_along_y;
   cv::Mat inside;          // free cells not connected to the raster border through gaps narrower than a window
+  cv::Mat reachable;       // inside cells of the largest region a walk can cover (through crossable walls)
 
   Eigen::Vector2d centre(int c, int r) const { return lo + Eigen::Vector2d(c + 0.5, r + 0.5) * kCell_m; }
 };
 
-Grid buildGrid(const FloorPlan& plan) {
+// Wall cells of `walls` (rows = runs along x) whose run of consecutive wall cells is at most `max_cells` long.
+cv::Mat shortRuns(const cv::Mat& walls, int max_cells) {
+  cv::Mat thin = cv::Mat::zeros(walls.size(), CV_8UC1);
+  for (int r = 0; r < walls.rows; ++r) {
+    int c = 0;
+    while (c < walls.cols) {
+      if (!walls.at<unsigned char>(r, c)) {
+        ++c;
+        continue;
+      }
+      int end = c;
+      while (end < walls.cols && walls.at<unsigned char>(r, end)) ++end;
+      if (end - c <= max_cells) thin(cv::Range(r, r + 1), cv::Range(c, end)).setTo(255);
+      c = end;
+    }
+  }
+  return thin;
+}
+
+Grid buildGrid(const FloorPlan& plan, double outline_gap_m) {
   Grid g;
   g.lo = plan.rasterMin();
   const Eigen::Vector2d extent = plan.rasterMax() - g.lo;
@@ -44,16 +64,30 @@ Grid buildGrid(const FloorPlan& plan) {
   cv::Mat wall_depth;
   cv::distanceTransform(walls, wall_depth, cv::DIST_L2, 3);
   g.crossable = (wall_depth * kCell_m <= 0.5 * kMaxCrossableWall_m) & (walls > 0);
-  const int gap = static_cast<int>(std::lround(kFacadeGapClosing_m / kCell_m)) | 1;
-  cv::Mat closed;
-  cv::morphologyEx(walls, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {gap, gap}));
-  cv::Mat outside = (closed == 0);
-  const auto fillFrom = [&](int x, int y) {
-    if (outside.at<unsigned char>(y, x) == 255) cv::floodFill(outside, cv::Point(x, y), cv::Scalar(128));
-  };
-  for (int x = 0; x < g.cols; ++x) fillFrom(x, 0), fillFrom(x, g.rows - 1);
-  for (int y = 0; y < g.rows; ++y) fillFrom(0, y), fillFrom(g.cols - 1, y);
-  g.inside = (walls == 0) & (outside != 128);  // free, and not reached from the border
+  const int max_cells = static_cast<int>(std::floor(kMaxCrossableWall_m / kCell_m));
+  g.thin_along_x = shortRuns(walls, max_cells);
+  g.thin_along_y = shortRuns(walls.t(), max_cells).t();
+  // Outside: free space reached from beyond the raster past walls grown by half the outline gap (so gaps
+  // narrower than it are shut, however thin the piers beside them), grown back by as much. The raster is
+  // padded with free space first: walls near its edge must not seal the border.
+  const int gap = static_cast<int>(std::lround(outline_gap_m / kCell_m)) | 1;
+  const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, {gap, gap});
+  cv::Mat grown;
+  cv::copyMakeBorder(walls, grown, gap, gap, gap, gap, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::dilate(grown, grown, disk, {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat outside = (grown == 0);
+  cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(128));  // the padding is one connected ring
+  outside = (outside == 128);
+  cv::dilate(outside, outside, disk, {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  outside = outside(cv::Rect(gap, gap, g.cols, g.rows)).clone();
+  g.inside = (walls == 0) & (outside == 0);  // free, and not reached from the border
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(g.inside | g.crossable, labels, stats, centroids, 4, CV_32S);
+  int largest = 0;
+  for (int l = 1; l < count; ++l) {
+    if (!largest || stats.at<int>(l, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) largest = l;
+  }
+  g.reachable = (labels == largest) & g.inside;
   return g;
 }
 
@@ -79,9 +113,14 @@ std::vector<cv::Point> findPath(const Grid& g, cv::Point from, cv::Point to, dou
         const cv::Point q(p.x + dx, p.y + dy);
         if (q.x < 0 || q.y < 0 || q.x >= g.cols || q.y >= g.rows) continue;
         double step = std::hypot(dx, dy);
+        const cv::Mat& thin = dx ? g.thin_along_x : g.thin_along_y;
+        // Out of a wall the same way as in: across it, not out of its side near an end.
+        if (g.crossable.at<unsigned char>(p) && ((dx && dy) || !thin.at<unsigned char>(p))) continue;
         if (g.crossable.at<unsigned char>(q)) {
-          // Through a wall only straight (axis-aligned) and at a price, so doors are few and clean.
+          // Through a wall only straight (axis-aligned), across its thickness and at a price, so doors are
+          // few and clean.
           if (dx && dy) continue;
+          if (!thin.at<unsigned char>(q)) continue;
           step += kWallCrossingCost / 3.0;
         } else if (!g.inside.at<unsigned char>(q)) {
           continue;
@@ -107,13 +146,27 @@ std::vector<cv::Point> findPath(const Grid& g, cv::Point from, cv::Point to, dou
   return path;
 }
 
-// Moving average over +-`half` points, then resampled every `step` metres of arc length.
-std::vector<Eigen::Vector2d> smoothAndResample(const std::vector<Eigen::Vector2d>& raw, int half, double step) {
+// Moving average over +-`half` points, then resampled every `step` metres of arc length. The window
+// shrinks to end at the nearest point inside a wall (`in_wall`), so a crossing stays where the raw path
+// put it, straight through the wall, rather than being averaged into a slanted cut or a clipped corner.
+std::vector<Eigen::Vector2d> smoothAndResample(const std::vector<Eigen::Vector2d>& raw, const std::vector<bool>& in_wall,
+                                               int half, double step) {
+  const long n = static_cast<long>(raw.size());
+  std::vector<long> to_wall(raw.size(), half);  // points to the nearest in-wall point, capped at `half`
+  for (long i = 0, last = -n - half; i < n; ++i) {
+    if (in_wall[static_cast<std::size_t>(i)]) last = i;
+    to_wall[static_cast<std::size_t>(i)] = std::min<long>(half, i - last);
+  }
+  for (long i = n - 1, next = 2 * n + half; i >= 0; --i) {
+    if (in_wall[static_cast<std::size_t>(i)]) next = i;
+    to_wall[static_cast<std::size_t>(i)] = std::min(to_wall[static_cast<std::size_t>(i)], next - i);
+  }
   std::vector<Eigen::Vector2d> smooth(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     int count = 0;
-    for (int k = -half; k <= half; ++k) {
+    const long window = to_wall[i];
+    for (long k = -window; k <= window; ++k) {
       const auto j = static_cast<long>(i) + k;
       if (j < 0 || j >= static_cast<long>(raw.size())) continue;
       sum += raw[static_cast<std::size_t>(j)];
@@ -152,7 +205,7 @@ Eigen::Matrix3d cam0Attitude(double yaw, double pitch) {
 std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& params, std::uint64_t seed, double t0,
                                       double duration_s, double floor_z) {
   if (!plan.hasRaster()) throw Error(plan.source, "", "a generated tour needs a plan raster");
-  const Grid g = buildGrid(plan);
+  const Grid g = buildGrid(plan, params.outline_gap_m);
   std::mt19937_64 rng(seed * 0x2545f4914f6cdd1dULL + 3);
   std::uniform_int_distribution<int> col(0, g.cols - 1);
   std::uniform_int_distribution<int> row(0, g.rows - 1);
@@ -161,7 +214,7 @@ std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& p
   std::vector<cv::Point> waypoints;
   for (int attempt = 0; attempt < 200000 && static_cast<int>(waypoints.size()) < params.waypoints; ++attempt) {
     const cv::Point p(col(rng), row(rng));
-    if (!g.inside.at<unsigned char>(p) || g.free_distance.at<float>(p) < params.clearance_m + 0.4) continue;
+    if (!g.reachable.at<unsigned char>(p) || g.free_distance.at<float>(p) < params.clearance_m + 0.4) continue;
     if (!waypoints.empty() && cv::norm(p - waypoints.back()) * kCell_m < 4.0) continue;
     waypoints.push_back(p);
   }
@@ -169,12 +222,21 @@ std::vector<StampedPose> generateTour(const FloorPlan& plan, const TourParams& p
   if (params.return_to_start) waypoints.push_back(waypoints.front());
 
   std::vector<Eigen::Vector2d> raw;
-  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
-    const std::vector<cv::Point> leg = findPath(g, waypoints[i], waypoints[i + 1], params.clearance_m);
-    for (const cv::Point& p : leg) raw.push_back(g.centre(p.x, p.y));
+  std::vector<bool> in_wall;  // the raw point is a wall cell: the path crosses a wall there
+  // A waypoint the walk cannot reach from the previous one (a room closed by thick walls) is skipped:
+  // joining the legs by a straight jump would walk through walls.
+  cv::Point from = waypoints.front();
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    const std::vector<cv::Point> leg = findPath(g, from, waypoints[i], params.clearance_m);
+    if (leg.empty()) continue;
+    for (const cv::Point& p : leg) {
+      raw.push_back(g.centre(p.x, p.y));
+      in_wall.push_back(g.crossable.at<unsigned char>(p) != 0);
+    }
+    from = waypoints[i];
   }
   if (raw.size() < 10) throw Error(plan.source, "", "no path between the tour's waypoints");
-  const std::vector<Eigen::Vector2d> path = smoothAndResample(raw, 6, 0.02);
+  const std::vector<Eigen::Vector2d> path = smoothAndResample(raw, in_wall, 6, 0.02);
 
   // The walk along the path: arc-length index, extra yaw (turns in place, reversals) and walking flag,
   // advanced in 10 ms steps with limited acceleration.

@@ -3,7 +3,7 @@
 description: generated 120 s tour on floor_UG1.png
 floorplan: ../../../shared/data/hilti2026/floorplans/masks_with_windows/floor_UG1.png
 trajectory:
-  tour: {waypoints: 12}
+  tour: {waypoints: 12, outline_gap_m: 8.0}   # the level is open to the outside by a 6 m vehicle ramp
 rig:
   calibration: ../../../shared/data/hilti2026/calibration/kalibr_imucam_chain.yaml
 building: {ceiling_height_m: 3.4}

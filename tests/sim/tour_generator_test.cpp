@@ -1,4 +1,5 @@
-// Generated tours: they stay inside buildings whose facades are drawn with open windows, and the
+// Generated tours: they stay inside buildings whose facades are drawn with open windows, cross thin
+// walls straight through their thickness and never through thick ones, and the
 // generated cam0 attitude follows the convention of the real Hilti ground truth: the sensors are
 // mounted upside down, so cam0's image-down axis (+y) points up and raw frames show the ceiling in the
 // lower half (the sample frames in ../shared were rotated upright by hand).
@@ -11,7 +12,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.hpp"
 #include "core/io/tum.hpp"
+#include "sim/door_cuts.hpp"
 #include "floorplan/raster_plan_loader.hpp"
 #include "tests/support/shared_data.hpp"
 
@@ -124,6 +127,72 @@ TEST(TourGenerator, AReturningTourComesBackToWhereItStarted) {
   // In the second half of the walk (which then goes back and forth at its end, corridor reversals).
   EXPECT_LT(nearestReturn(true), 1.0);
   EXPECT_GT(nearestReturn(false), 2.0);
+}
+
+// A 16 x 8 m building at 2 cm/px with 0.5 m outer walls, split at x = 8 m by a partition `partition_px`
+// wide with no opening.
+FloorPlan twoRoomBuilding(int partition_px) {
+  const int margin = 100, w = 800, h = 400, outer = 25;
+  cv::Mat img(h + 2 * margin, w + 2 * margin, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(img, cv::Rect(margin - outer, margin - outer, w + 2 * outer, h + 2 * outer), cv::Scalar(0), cv::FILLED);
+  cv::rectangle(img, cv::Rect(margin, margin, w, h), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(img, cv::Rect(margin + w / 2 - partition_px / 2, margin, partition_px, h), cv::Scalar(0), cv::FILLED);
+  return rasterPlanFromImage(img, 0.02, Eigen::Vector2d::Zero(), "two_rooms");
+}
+
+std::vector<Eigen::Vector2d> positionsOf(const std::vector<StampedPose>& tour) {
+  std::vector<Eigen::Vector2d> path;
+  for (const StampedPose& pose : tour) path.push_back(pose.pose.translation().head<2>());
+  return path;
+}
+
+TEST(TourGenerator, CrossesAThinWallStraightThroughItsThickness) {
+  const FloorPlan plan = twoRoomBuilding(5);  // 0.10 m
+  TourParams params;
+  params.waypoints = 8;
+  int crossings = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    FloorPlan cut = plan;
+    cut.walls = plan.walls.clone();
+    const std::vector<DoorCut> doors = cutDoors(positionsOf(generateTour(plan, params, seed, 0.0, 90.0, 0.0)), 0.9, &cut);
+    for (const DoorCut& door : doors) {
+      // Through the partition (x = 10 m with the margin), across it: no slanted cut, no walk along its inside.
+      EXPECT_NEAR(door.centre.x(), 10.0, 0.1) << "seed " << seed;
+      EXPECT_GT(std::abs(door.axis.x()), std::cos(25.0 * M_PI / 180.0)) << "seed " << seed;
+      EXPECT_LT(2.0 * door.half_depth, 0.10 + 0.06) << "seed " << seed;
+    }
+    crossings += static_cast<int>(doors.size());
+  }
+  EXPECT_GT(crossings, 0);
+}
+
+TEST(TourGenerator, NeverWalksThroughAThickWallToAWaypointItCannotReach) {
+  const FloorPlan plan = twoRoomBuilding(25);  // 0.5 m: not crossable, so the two rooms are not connected
+  TourParams params;
+  params.waypoints = 8;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const std::vector<StampedPose> tour = generateTour(plan, params, seed, 0.0, 60.0, 0.0);
+    ASSERT_GT(tour.size(), 100u);
+    const double x0 = tour.front().pose.translation().x();
+    for (const StampedPose& pose : tour) {
+      const Eigen::Vector3d p = pose.pose.translation();
+      ASSERT_FALSE(plan.isWall(p.x(), p.y())) << "seed " << seed << " at " << p.transpose();
+      ASSERT_EQ(p.x() < 10.0, x0 < 10.0) << "seed " << seed << " t " << pose.t << " " << p.transpose() << " x0 " << x0;  // stays in the room it started in
+    }
+  }
+}
+
+TEST(TourGenerator, AnOutlineGapWiderThanARampKeepsALevelOpenToTheOutsideInside) {
+  // The building as one room with a 6 m opening in its bottom wall, as a parking level's vehicle ramp.
+  FloorPlan plan = twoRoomBuilding(0);
+  cv::rectangle(plan.walls, cv::Rect(150, 475, 300, 50), cv::Scalar(0), cv::FILLED);
+  TourParams params;
+  params.waypoints = 4;
+  EXPECT_THROW(generateTour(plan, params, 1, 0.0, 30.0, 0.0), Error);  // all outside at the 3 m default
+  params.outline_gap_m = 8.0;
+  for (const StampedPose& pose : generateTour(plan, params, 1, 0.0, 30.0, 0.0)) {
+    EXPECT_GT(pose.pose.translation().y(), 2.0);  // never out through the opening
+  }
 }
 
 }  // namespace

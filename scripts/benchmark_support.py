@@ -3,7 +3,9 @@ once into a cache folder."""
 import json
 import os
 import pathlib
+import shutil
 import subprocess
+import tempfile
 
 import yaml
 
@@ -25,13 +27,36 @@ def load_suite(path, subset=""):
     return suite, scenarios
 
 
+def _geometry(folder):
+    """What a render's motion and site are, without what only rendering decides (the walls' visibility)."""
+    walls = json.loads((folder / "walls_gt.json").read_text())["walls"]
+    faces = [{k: w[k] for k in ("id", "p0", "p1", "normal", "class")} for w in walls]
+    return (folder / "groundtruth.tum").read_bytes(), json.dumps(faces)
+
+
 def dataset(binary, cache, scenario, seed=None):
     """The scenario's rendered dataset folder in the cache, rendered when missing: <scenario> with the
-    scenario's own seed, <scenario>__seed<N> with seed N."""
+    scenario's own seed, <scenario>__seed<N> with seed N. A cached render whose motion or walls differ
+    from what the simulator makes now (checked on a fast run without images) is stale and rendered again."""
     folder = pathlib.Path(cache) / (scenario if seed is None else f"{scenario}__seed{seed}")
-    if not (folder / "groundtruth.tum").exists():
-        run([binary, "simulate", "--scenario", scenario, "--out", folder, *([] if seed is None else ["--seed", seed])])
+    seed_args = [] if seed is None else ["--seed", seed]
+    if (folder / "groundtruth.tum").exists():
+        with tempfile.TemporaryDirectory() as probe:
+            subprocess.run([str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--out", probe,
+                                             "--no-images", *seed_args]], check=True, stdout=subprocess.DEVNULL)
+            if _geometry(pathlib.Path(probe)) == _geometry(folder):
+                return folder
+        print(f"{folder}: stale render (the simulator now makes another motion or site), rendering again", flush=True)
+        shutil.rmtree(folder)
+    run([binary, "simulate", "--scenario", scenario, "--out", folder, *seed_args])
     return folder
+
+
+def done_on(run_file, data):
+    """Whether a run's output file exists and was written after its dataset was rendered (a run of a
+    render since replaced is redone)."""
+    run_file = pathlib.Path(run_file)
+    return run_file.exists() and run_file.stat().st_mtime >= (pathlib.Path(data) / "groundtruth.tum").stat().st_mtime
 
 
 def fmt(value, digits=3):

@@ -22,14 +22,14 @@ import json
 import pathlib
 import sys
 
-from benchmark_support import DEFAULT_CACHE, ROOT, dataset, fmt, load_suite, run, write_results
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, done_on, fmt, load_suite, run, write_results
 
 
 PIXEL_SIGMA_KEY = "modules.slam.params.slam.local_ba.pixel_sigma"
 
 
 def run_and_score(binary, config, data, run_dir, clip_s, mode):
-    if not (run_dir / "report.json").exists():
+    if not done_on(run_dir / "report.json", data):
         run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress",
              "--set", f"modules.source.params.duration_s={clip_s}", *mode])
         run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])

@@ -19,7 +19,7 @@ import os
 import pathlib
 import sys
 
-from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, done_on, load_suite, run
 
 
 def load_average():
@@ -51,7 +51,7 @@ def main():
         for config in configs:
             run_dir = cache / "runs" / (f"{scenario}__{config.stem}" + ("__deterministic" if args.deterministic else ""))
             load_before = load_average()
-            if not (args.reuse_runs and (run_dir / "report.json").exists()):
+            if not (args.reuse_runs and done_on(run_dir / "report.json", data)):
                 mode = ["--set", "pipeline.threads=0"] if args.deterministic else []
                 run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress", *mode])
                 run([binary, "eval", "--dataset", data, "--run", run_dir, "--out", run_dir / "report.json"])

@@ -21,7 +21,7 @@ import sys
 
 import yaml
 
-from benchmark_support import DEFAULT_CACHE, ROOT, dataset, load_suite, run
+from benchmark_support import DEFAULT_CACHE, ROOT, dataset, done_on, load_suite, run
 
 
 def wall_scores(report):
@@ -46,7 +46,7 @@ def pooled(scores):
 
 
 def run_once(binary, config, data, run_dir, reuse, mode):
-    if not (reuse and (run_dir / "run.json").exists()):
+    if not (reuse and done_on(run_dir / "run.json", data)):
         run([binary, "run", "--config", config, "--dataset", data, "--out", run_dir, "--no-progress", *mode])
     return json.loads((run_dir / "run.json").read_text())
 

@@ -6,8 +6,12 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <sstream>
+
+#include <unistd.h>
 
 #include "core/io/json_file.hpp"
+#include "core/stable_hash.hpp"
 #include "core/io/tum.hpp"
 #include "sim/dataset_writer.hpp"
 #include "sim/measurement_simulation.hpp"
@@ -74,6 +78,31 @@ void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir) {
   copyPlanFiles(site, out_dir);
   writeTum((fs::path(out_dir) / "groundtruth.tum").string(), site.groundTruth());
   writeTum((fs::path(out_dir) / "init_pose.tum").string(), {site.init_pose});
+}
+
+std::string simulatedSiteDigest(const SimulateOptions& options) {
+  Scenario scenario = loadScenario(resolveScenarioPath(options.scenario, options.scenario_dir));
+  if (options.seed) scenario.seed = *options.seed;
+  if (options.duration_s) scenario.duration_s = *options.duration_s;
+  // A generated plan is written while the site is built: into a scratch folder, not the dataset's.
+  const fs::path scratch = fs::temp_directory_path() / ("mvp_site_digest_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const SimulatedSite site = buildSimulatedSite(scenario, scratch.string());
+  fs::remove_all(scratch);
+  std::ostringstream text;
+  text.precision(9);
+  for (const StampedPose& pose : site.groundTruth()) {
+    text << pose.t << ' ' << pose.pose.translation().transpose() << ' ' << pose.pose.quaternion().coeffs().transpose()
+         << '\n';
+  }
+  for (const Eigen::Vector3f& v : site.model.vertices) text << v.transpose() << '\n';
+  for (std::size_t i = 0; i < site.model.triangles.size(); ++i) {
+    const TriangleTag& tag = site.model.tags[i];
+    text << site.model.triangles[i].transpose() << ' ' << static_cast<int>(tag.surface) << ' ' << tag.material << '\n';
+  }
+  for (const DoorCut& door : site.doors) text << door.centre.transpose() << ' ' << door.axis.transpose() << '\n';
+  for (const ImuSample& s : site.imu.samples) text << s.t << ' ' << s.gyro.transpose() << ' ' << s.accel.transpose() << '\n';
+  return stableHash(text.str());
 }
 
 SimulateSummary simulateToDataset(const SimulateOptions& options) {

@@ -31,6 +31,11 @@ struct SimulateSummary {
 
 SimulateSummary simulateToDataset(const SimulateOptions& options);
 
+// A hash of what the simulator makes of the options' scenario before rendering: the camera motion, the
+// IMU samples, the 3D site and the door cuts. It changes when the simulator's code does (a cached render of the same YAML
+// is then stale), not only when the scenario does. Costs seconds (no images).
+std::string simulatedSiteDigest(const SimulateOptions& options);
+
 // The dataset files of a site that are not sensor streams: calib/ (Kalibr files of the scaled rig and the
 // masks), the plan files, groundtruth.tum and init_pose.tum.
 void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir);

@@ -2,28 +2,19 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "core/config/config.hpp"
 #include "core/error.hpp"
+#include "core/stable_hash.hpp"
 #include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
 
 namespace fs = std::filesystem;
 
 namespace mvp::tools {
 namespace {
-
-// FNV-1a: a stable hash (std::hash may differ between builds, and the key lives on disk).
-std::string shortHash(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  char hex[9];
-  std::snprintf(hex, sizeof(hex), "%08x", static_cast<unsigned>((hash >> 32) ^ (hash & 0xffffffffu)));
-  return hex;
-}
 
 // "NAME" is a built-in scenario; anything with a folder or a .yaml ending is a file beside the suite.
 std::string resolveScenarioEntry(const ConfigNode& root, const std::string& entry, std::size_t index,
@@ -90,7 +81,7 @@ AblationSuite loadAblationSuite(const std::string& path, const std::string& scen
                   "two scenarios are named '" + scenario.label + "'; their runs would share a folder");
     }
     sim::loadScenario(scenario.path);  // a broken scenario stops the batch before anything is rendered
-    scenario.fingerprint = shortHash(Config::load(scenario.path).dump() + "\n" + overrides);
+    scenario.fingerprint = stableHash(Config::load(scenario.path).dump() + "\n" + overrides);
     suite.scenarios.push_back(scenario);
   }
   if (root.has("configs")) {
@@ -117,7 +108,7 @@ std::vector<SuiteConfig> resolveConfigs(const std::vector<std::string>& paths, c
       throw Error(source, location,
                   "two configurations are named '" + config.label + "'; their runs would share a folder");
     }
-    config.fingerprint = shortHash(Config::load(config.path).dump());
+    config.fingerprint = stableHash(Config::load(config.path).dump());
     configs.push_back(config);
   }
   return configs;
@@ -131,12 +122,24 @@ std::vector<eval::BatchJob> suiteJobs(const AblationSuite& suite) {
   const std::string rules = "skipped_head_s: " + std::to_string(suite.rules.skip_s) +
                             "\nmatch_tolerance_s: " + std::to_string(suite.rules.match_tolerance_s);
   std::vector<eval::BatchJob> jobs = eval::expandSuite(scenarios, configs, suite.seeds);
+  // The dataset key also holds what the simulator makes of the scenario and seed, so a render cached by
+  // an older simulator is not reused for the same YAML.
+  std::map<std::pair<std::string, std::uint64_t>, std::string> site_digests;
   for (eval::BatchJob& job : jobs) {
     for (const SuiteScenario& scenario : suite.scenarios) {
-      if (scenario.label == job.scenario) job.fingerprint = scenario.fingerprint;
+      if (scenario.label != job.scenario) continue;
+      std::string& digest = site_digests[{scenario.label, job.seed}];
+      if (digest.empty()) {
+        sim::SimulateOptions options;
+        options.scenario = scenario.path;
+        options.seed = job.seed;
+        options.duration_s = suite.duration_s;
+        digest = sim::simulatedSiteDigest(options);
+      }
+      job.fingerprint = stableHash(scenario.fingerprint + "\n" + digest);
     }
     for (const SuiteConfig& config : suite.configs) {
-      if (config.label == job.config) job.run_fingerprint = shortHash(config.fingerprint + "\n" + rules);
+      if (config.label == job.config) job.run_fingerprint = stableHash(config.fingerprint + "\n" + rules);
     }
   }
   return jobs;

@@ -43,8 +43,9 @@ AblationSuite loadAblationSuite(const std::string& path, const std::string& scen
 std::vector<SuiteConfig> resolveConfigs(const std::vector<std::string>& paths, const std::string& base_dir,
                                         const std::string& source, const std::string& location);
 
-// Every scenario x seed x configuration of the suite, with the fingerprints of the scenario (dataset) and
-// of the configuration and scoring rules (run) in the jobs.
+// Every scenario x seed x configuration of the suite, with the fingerprints of the scenario and what the
+// simulator makes of it at that seed (dataset: sim::simulatedSiteDigest, seconds per scenario and seed)
+// and of the configuration and scoring rules (run) in the jobs.
 std::vector<eval::BatchJob> suiteJobs(const AblationSuite& suite);
 
 }  // namespace mvp::tools

@@ -135,6 +135,20 @@ TEST(Simulation, SameSeedSameDataAndSeedOverrideChangesIt) {
   EXPECT_NE(imu("a"), imu("c"));
 }
 
+TEST(Simulation, TheSiteDigestIsStableAndFollowsWhatTheSimulatorMakes) {
+  const std::string dir = test::scratchDir();
+  SimulateOptions options;
+  options.scenario = tinyDemo(dir);
+  const std::string digest = simulatedSiteDigest(options);
+  EXPECT_EQ(digest.size(), 8u);
+  EXPECT_EQ(simulatedSiteDigest(options), digest);
+  options.duration_s = 5.0;  // another motion
+  EXPECT_NE(simulatedSiteDigest(options), digest);
+  options.duration_s.reset();
+  options.seed = 99;  // another site and IMU noise
+  EXPECT_NE(simulatedSiteDigest(options), digest);
+}
+
 TEST(Simulation, MeasurementsAreWrittenAsLandmarksAndObservations) {
   const std::string dir = test::scratchDir();
   SimulateOptions options;

@@ -17,6 +17,6 @@ modules:
       file: walls.json
       label_rate_hz: 0   # every tracked frame
       # Fits cut where the keyframes' images say they leave their plane (a door, a corner), and walls
-      # trimmed where their stretches end in open space (docs/walls.md).
+      # trimmed where their stretches end in open space or in no evidence at all (docs/walls.md).
       photometric: {enabled: true}
-      occlusion: {trim_open_ends: true}
+      occlusion: {trim_open_ends: true, trim_min_open: 0}

@@ -43,7 +43,7 @@ WallOcclusionParams WallOcclusionParams::fromConfig(const ConfigNode& node) {
   p.door_min_piece_m = node.getInRange<double>("door_min_piece_m", p.door_min_piece_m, 0.0, 1000.0);
   p.trim_open_ends = node.get<bool>("trim_open_ends", p.trim_open_ends);
   p.trim_min_m = node.getInRange<double>("trim_min_m", p.trim_min_m, 0.0, 100.0);
-  p.trim_min_open = node.getInRange<int>("trim_min_open", p.trim_min_open, 1, 1000000);
+  p.trim_min_open = node.getInRange<int>("trim_min_open", p.trim_min_open, 0, 1000000);
   return p;
 }
 

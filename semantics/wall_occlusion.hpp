@@ -49,7 +49,9 @@ struct WallOcclusionParams {
   // A tracked wall whose stretches end in open space is trimmed there: a run at either end without solid
   // stretches, at least trim_min_m long and holding at least trim_min_open open ones, is cut off, unless
   // less than door_min_piece_m would be left. A fit that bridged a door at the end of a wall, or ran on
-  // past its corner, left the tracked extent (the union of its re-fits) long.
+  // past its corner, left the tracked extent (the union of its re-fits) long. trim_min_open 0: a run
+  // with no sight line ending on it goes too, whether lines passed through it or not (no evidence at all
+  // over the wall's tracked life: a re-fit's reach past the points, not a wall).
   bool trim_open_ends = false;
   double trim_min_m = 0.5;
   int trim_min_open = 2;

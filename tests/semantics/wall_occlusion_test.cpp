@@ -134,6 +134,11 @@ TEST(WallOcclusion, AWallThatEndsInOpenSpaceIsTrimmedThere) {
   const auto longer = openEnds("oooo" "sss" "oo", 2.25, params);
   EXPECT_DOUBLE_EQ(longer.first, 1.0);
   EXPECT_DOUBLE_EQ(longer.second, 0.0);
+  // trim_min_open 0: an end run without solid stretches goes whether lines passed through it or not.
+  params.trim_min_open = 0;
+  EXPECT_EQ(openEnds("...." "ssssss", 2.5, params), std::make_pair(1.0, 0.0));
+  EXPECT_EQ(openEnds("sssssss" "..", 2.25, params), std::make_pair(0.0, 0.5));
+  EXPECT_EQ(openEnds("." "sssssss", 2.0, params), std::make_pair(0.0, 0.0));  // 0.25 m: shorter than trim_min_m
   params.trim_open_ends = false;
   EXPECT_EQ(openEnds("o.o" "sssssss" "oo", 2.9, params), std::make_pair(0.0, 0.0));
 }

@@ -80,10 +80,20 @@ void writeSiteFiles(const SimulatedSite& site, const std::string& out_dir) {
   writeTum((fs::path(out_dir) / "init_pose.tum").string(), {site.init_pose});
 }
 
-std::string simulatedSiteDigest(const SimulateOptions& options) {
+namespace {
+
+// The options' scenario with their seed and duration overrides.
+Scenario scenarioOf(const SimulateOptions& options) {
   Scenario scenario = loadScenario(resolveScenarioPath(options.scenario, options.scenario_dir));
   if (options.seed) scenario.seed = *options.seed;
   if (options.duration_s) scenario.duration_s = *options.duration_s;
+  return scenario;
+}
+
+}  // namespace
+
+std::string simulatedSiteDigest(const SimulateOptions& options) {
+  const Scenario scenario = scenarioOf(options);
   // A generated plan is written while the site is built: into a scratch folder, not the dataset's.
   const fs::path scratch = fs::temp_directory_path() / ("mvp_site_digest_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
@@ -107,9 +117,7 @@ std::string simulatedSiteDigest(const SimulateOptions& options) {
 
 SimulateSummary simulateToDataset(const SimulateOptions& options) {
   const auto start = Clock::now();
-  Scenario scenario = loadScenario(resolveScenarioPath(options.scenario, options.scenario_dir));
-  if (options.seed) scenario.seed = *options.seed;
-  if (options.duration_s) scenario.duration_s = *options.duration_s;
+  const Scenario scenario = scenarioOf(options);
   fs::create_directories(options.out_dir);
 
   const SimulatedSite site = buildSimulatedSite(scenario, options.out_dir);

@@ -152,7 +152,7 @@ std::vector<cv::Point> findPath(const Grid& g, cv::Point from, cv::Point to, dou
 std::vector<Eigen::Vector2d> smoothAndResample(const std::vector<Eigen::Vector2d>& raw, const std::vector<bool>& in_wall,
                                                int half, double step) {
   const long n = static_cast<long>(raw.size());
-  std::vector<long> to_wall(raw.size(), half);  // points to the nearest in-wall point, capped at `half`
+  std::vector<long> to_wall(raw.size());  // points to the nearest in-wall point, capped at `half`
   for (long i = 0, last = -n - half; i < n; ++i) {
     if (in_wall[static_cast<std::size_t>(i)]) last = i;
     to_wall[static_cast<std::size_t>(i)] = std::min<long>(half, i - last);

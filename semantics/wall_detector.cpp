@@ -49,7 +49,12 @@ bool WallDetector::isOpenSpace(TrackedWall& wall, const std::vector<SightLine>& 
   wall.sight_lines.add(tallySightLines(wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max, sight_lines, params_.occlusion));
   const WallPhotoParams& photo = params_.photometric;
   if (photo.enabled && photo.tracked_votes > 0 && view) {
-    const FittedWall segment{wall.plane, wall.p0, wall.p1, wall.z_min, wall.z_max};
+    FittedWall segment;  // the tracked wall's extent; no fit behind it
+    segment.plane = wall.plane;
+    segment.p0 = wall.p0;
+    segment.p1 = wall.p1;
+    segment.z_min = wall.z_min;
+    segment.z_max = wall.z_max;
     const std::string verdicts =
         photoStretches(segment, *view, photoPartners(segment, *view, recent, photo, params_.occlusion), photo, params_.occlusion);
     wall.sight_lines.add(photoVotes(wall.plane, wall.p0, wall.p1, verdicts, photo));

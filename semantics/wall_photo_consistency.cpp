@@ -21,13 +21,13 @@ struct WallFrame {
     return {p.x(), p.y(), z};
   }
 };
-WallFrame frameOf(const FittedWall& wall) {
-  const Eigen::Vector3d n = wall.plane.normal();
-  const Eigen::Vector2d normal = n.head<2>().normalized();
+WallFrame frameOf(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
+  const Eigen::Vector2d normal = plane.normal().head<2>().normalized();
   const Eigen::Vector2d along(-normal.y(), normal.x());
-  const double a0 = along.dot(wall.p0), a1 = along.dot(wall.p1);
-  return {normal, along, wall.plane.distance, std::min(a0, a1), std::max(a0, a1)};
+  const double a0 = along.dot(p0), a1 = along.dot(p1);
+  return {normal, along, plane.distance, std::min(a0, a1), std::max(a0, a1)};
 }
+WallFrame frameOf(const FittedWall& wall) { return frameOf(wall.plane, wall.p0, wall.p1); }
 
 float bilinear(const cv::Mat& image, const Eigen::Vector2d& uv) {
   const int x = static_cast<int>(uv.x()), y = static_cast<int>(uv.y());
@@ -233,7 +233,7 @@ std::string photoStretches(const FittedWall& wall, const PhotoView& view, const 
 
 SightLineTally photoVotes(const VerticalPlane& plane, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                           const std::string& stretches, const WallPhotoParams& params) {
-  const WallFrame frame = frameOf({plane, p0, p1});
+  const WallFrame frame = frameOf(plane, p0, p1);
   SightLineTally votes;
   for (std::size_t bin = 0; bin < stretches.size(); ++bin) {
     if (stretches[bin] != 'x') continue;

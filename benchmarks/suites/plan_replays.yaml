@@ -26,3 +26,4 @@ configs:
   stiff_yaw: ../../configs/ablations/stiff_yaw.yaml
   hidden_faces_compete: ../../configs/ablations/hidden_faces_compete.yaml
   walls_rescaled: ../../configs/ablations/walls_rescaled.yaml
+  calibrated_drift: ../../configs/ablations/calibrated_drift.yaml

@@ -1,6 +1,8 @@
 #include "sim/door_cuts.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/raster_drawing.hpp"
 
@@ -8,6 +10,64 @@ namespace mvp::sim {
 namespace {
 
 constexpr double kClearance_m = 0.12;  // the opening extends this far beyond the wall on both sides
+constexpr int kMaxSkew_deg = 70;       // how far off the passage the wall's normal is looked for
+// A crossing this close to square keeps its path's axis, so the renders of the crossings that were square
+// enough stay valid; the lintel's corners then stand at most 0.5 m x sin(10 deg) = 9 cm out of the faces.
+constexpr int kKeepPassage_deg = 10;
+
+// Length of the run of wall cells through `centre` along +-`direction` (0 when `centre` is free).
+double chordThrough(const FloorPlan& plan, const Eigen::Vector2d& centre, const Eigen::Vector2d& direction,
+                    double step, double* middle_offset) {
+  double ends[2] = {0.0, 0.0};
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    double s = 0.0;
+    while (s < 2.0) {
+      const Eigen::Vector2d p = centre + sign * (s + step) * direction;
+      if (!plan.isWall(p.x(), p.y())) break;
+      s += step;
+    }
+    ends[side] = s;
+  }
+  *middle_offset = 0.5 * (ends[0] - ends[1]);
+  return ends[0] + ends[1];
+}
+
+// A door is cut square to its wall, as real openings are, not along the walk: the replayed paths cross
+// some walls well off square, and an opening cut along such a walk slanted its jambs and its lintel
+// through the wall, the lintel's corners standing out of the wall's faces. The wall's normal is the
+// direction of the shortest chord through the crossing; the chord lengths are quantized by the raster,
+// so the middle of the directions that tie for the shortest is taken.
+DoorCut squareToTheWall(const FloorPlan& plan, const DoorCut& along_passage) {
+  const double step = 0.25 * plan.resolution_m;
+  const auto direction = [&](int deg) {
+    const double a = deg * M_PI / 180.0;
+    const Eigen::Vector2d& d = along_passage.axis;
+    return Eigen::Vector2d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y());
+  };
+  std::vector<double> chords;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int deg = -kMaxSkew_deg; deg <= kMaxSkew_deg; ++deg) {
+    double unused = 0.0;
+    chords.push_back(chordThrough(plan, along_passage.centre, direction(deg), step, &unused));
+    shortest = std::min(shortest, chords.back());
+  }
+  if (!(shortest > 0.0)) return along_passage;
+  int first = kMaxSkew_deg + 1, last = -kMaxSkew_deg - 1;
+  for (int deg = -kMaxSkew_deg; deg <= kMaxSkew_deg; ++deg) {
+    if (chords[static_cast<std::size_t>(deg + kMaxSkew_deg)] > shortest + step) continue;
+    first = std::min(first, deg);
+    last = std::max(last, deg);
+  }
+  const int normal_deg = (first + last) / 2;
+  if (std::abs(normal_deg) < kKeepPassage_deg) return along_passage;
+  DoorCut door = along_passage;
+  door.axis = direction(normal_deg);
+  double middle_offset = 0.0;
+  door.half_depth = 0.5 * chordThrough(plan, along_passage.centre, door.axis, step, &middle_offset);
+  door.centre += middle_offset * door.axis;
+  return door;
+}
 
 }  // namespace
 
@@ -40,8 +100,8 @@ std::vector<DoorCut> cutDoors(const std::vector<Eigen::Vector2d>& path, double d
     if (axis.norm() < 1e-6) axis = Eigen::Vector2d::UnitX();
     const double depth = (exit - entry).norm();
     axis.normalize();
-    DoorCut door{0.5 * (entry + exit), axis, 0.5 * depth, 0.5 * door_width_m};
-    fillOrientedRect(plan, door.centre, axis, door.half_depth + kClearance_m, door.half_width, 0);
+    const DoorCut door = squareToTheWall(*plan, {0.5 * (entry + exit), axis, 0.5 * depth, 0.5 * door_width_m});
+    fillOrientedRect(plan, door.centre, door.axis, door.half_depth + kClearance_m, door.half_width, 0);
     doors.push_back(door);
     i = j + 1;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // Doors where the camera path crosses a wall: the Hilti plans draw no doors and the real runs walk
 // through 3 to 14 planned walls, so a replay would otherwise pass through (and see inside) walls. Each
-// crossing gets a door-sized opening cut into the as-built raster, plus a lintel above the door height.
+// crossing gets a door-sized opening cut into the as-built raster, square to the wall, plus a lintel above
+// the door height.
 #include <Eigen/Core>
 #include <vector>
 
@@ -11,8 +12,8 @@ namespace mvp::sim {
 
 struct DoorCut {
   Eigen::Vector2d centre;
-  Eigen::Vector2d axis;     // unit, direction of passage
-  double half_depth = 0;    // half the wall thickness along the passage
+  Eigen::Vector2d axis;     // unit, through the opening: the wall's normal (the passage's, crossed square)
+  double half_depth = 0;    // half the wall thickness along the axis
   double half_width = 0;
 };
 

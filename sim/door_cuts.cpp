@@ -1,8 +1,10 @@
 #include "sim/door_cuts.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "sim/raster_drawing.hpp"
 
@@ -15,9 +17,15 @@ constexpr int kMaxSkew_deg = 70;       // how far off the passage the wall's nor
 // enough stay valid; the lintel's corners then stand at most 0.5 m x sin(10 deg) = 9 cm out of the faces.
 constexpr int kKeepPassage_deg = 10;
 
-// Length of the run of wall cells through `centre` along +-`direction` (0 when `centre` is free).
-double chordThrough(const FloorPlan& plan, const Eigen::Vector2d& centre, const Eigen::Vector2d& direction,
-                    double step, double* middle_offset) {
+// The run of wall cells through a point along +-a direction: its length (0 when the point is free) and
+// how far its middle lies from the point along the direction.
+struct Chord {
+  double length = 0.0;
+  double middle_offset = 0.0;
+};
+
+Chord chordThrough(const FloorPlan& plan, const Eigen::Vector2d& centre, const Eigen::Vector2d& direction,
+                   double step) {
   double ends[2] = {0.0, 0.0};
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
@@ -29,8 +37,7 @@ double chordThrough(const FloorPlan& plan, const Eigen::Vector2d& centre, const 
     }
     ends[side] = s;
   }
-  *middle_offset = 0.5 * (ends[0] - ends[1]);
-  return ends[0] + ends[1];
+  return {ends[0] + ends[1], 0.5 * (ends[0] - ends[1])};
 }
 
 // A door is cut square to its wall, as real openings are, not along the walk: the replayed paths cross
@@ -41,15 +48,12 @@ double chordThrough(const FloorPlan& plan, const Eigen::Vector2d& centre, const 
 DoorCut squareToTheWall(const FloorPlan& plan, const DoorCut& along_passage) {
   const double step = 0.25 * plan.resolution_m;
   const auto direction = [&](int deg) {
-    const double a = deg * M_PI / 180.0;
-    const Eigen::Vector2d& d = along_passage.axis;
-    return Eigen::Vector2d(std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y());
+    return Eigen::Vector2d(Eigen::Rotation2Dd(deg * M_PI / 180.0) * along_passage.axis);
   };
   std::vector<double> chords;
   double shortest = std::numeric_limits<double>::infinity();
   for (int deg = -kMaxSkew_deg; deg <= kMaxSkew_deg; ++deg) {
-    double unused = 0.0;
-    chords.push_back(chordThrough(plan, along_passage.centre, direction(deg), step, &unused));
+    chords.push_back(chordThrough(plan, along_passage.centre, direction(deg), step).length);
     shortest = std::min(shortest, chords.back());
   }
   if (!(shortest > 0.0)) return along_passage;
@@ -63,9 +67,9 @@ DoorCut squareToTheWall(const FloorPlan& plan, const DoorCut& along_passage) {
   if (std::abs(normal_deg) < kKeepPassage_deg) return along_passage;
   DoorCut door = along_passage;
   door.axis = direction(normal_deg);
-  double middle_offset = 0.0;
-  door.half_depth = 0.5 * chordThrough(plan, along_passage.centre, door.axis, step, &middle_offset);
-  door.centre += middle_offset * door.axis;
+  const Chord across = chordThrough(plan, along_passage.centre, door.axis, step);
+  door.half_depth = 0.5 * across.length;
+  door.centre += across.middle_offset * door.axis;
   return door;
 }
 

@@ -203,6 +203,8 @@ std::optional<DetectedLoop> LoopDetector::confirmPending(const Map& map, const K
   std::set<KeyFrameId> region = pending->region;
   std::erase_if(region, [&](KeyFrameId id) { return !loop_map->hasKeyFrame(id); });  // culled since
   if (region.empty()) return std::nullopt;
+  // The candidate itself may be culled by now: a keyframe of its region stands in as the loop's end.
+  const KeyFrameId place = loop_map->hasKeyFrame(pending->candidate) ? pending->candidate : *region.begin();
   std::size_t inliers = 0;
   const std::optional<SE3> by_loop = verify(*loop_map, query, regionPoints(*loop_map, region), rig, tracking, &inliers);
   if (!by_loop) return std::nullopt;
@@ -212,7 +214,7 @@ std::optional<DetectedLoop> LoopDetector::confirmPending(const Map& map, const K
     return std::nullopt;
   }
   ++counts_.verified;
-  return DetectedLoop{query.id, pending->candidate, pending->map, pending->score, inliers, *by_loop};
+  return DetectedLoop{query.id, place, pending->map, pending->score, inliers, *by_loop};
 }
 
 std::optional<SE3> LoopDetector::verify(const Map& map, const KeyFrame& query, const std::vector<MapPointId>& region,

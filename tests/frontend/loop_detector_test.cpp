@@ -150,6 +150,30 @@ TEST(LoopDetector, TheKeyFrameAfterConfirmsWhatTheOneBeforeCouldNot) {
   EXPECT_EQ(detector.counts().verified, 1u);
 }
 
+// Local mapping culls a keyframe of the waiting place before the keyframe after confirms it: the loop
+// ends at a keyframe the map still has (either may have been the candidate, so both are culled in turn).
+TEST(LoopDetector, AConfirmedPlaceEndsAtAKeyFrameTheMapStillHas) {
+  for (const int culled : {0, 1}) {
+    RevisitedPlace s;
+    for (CameraFeatures& camera : s.map.keyFrame(s.ids[2]).cameras) camera = CameraFeatures{};
+    LoopDetector detector(s.vocabulary(), immediate());
+    for (const KeyFrameId id : s.ids) detector.add(s.map.keyFrame(id));
+    EXPECT_FALSE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
+    KeyFrame after = s.map.keyFrame(s.ids[3]);
+    after.t = 30.5;
+    after.previous = s.ids[3];
+    after.points.clear();
+    const KeyFrameId id = s.map.addKeyFrame(after);
+    detector.add(s.map.keyFrame(id));
+    s.map.eraseKeyFrame(s.ids[culled]);
+    const std::optional<DetectedLoop> loop = detector.detect(s.map, id, {}, s.rig, {});
+    ASSERT_TRUE(loop) << "culled keyframe " << culled;
+    EXPECT_EQ(loop->loop, s.ids[1 - culled]);
+    EXPECT_TRUE(s.map.hasKeyFrame(loop->loop));
+    EXPECT_LT((loop->T_world_current_by_loop.translation() - s.truth[3].translation()).norm(), 0.02);
+  }
+}
+
 TEST(LoopDetector, LeavesRecentKeyFramesAndImplausibleDifferencesAlone) {
   RevisitedPlace s;
   LoopDetectionParams recent = immediate();

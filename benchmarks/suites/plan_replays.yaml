@@ -27,3 +27,4 @@ configs:
   hidden_faces_compete: ../../configs/ablations/hidden_faces_compete.yaml
   walls_rescaled: ../../configs/ablations/walls_rescaled.yaml
   calibrated_drift: ../../configs/ablations/calibrated_drift.yaml
+  seeded_loose_poses: ../../configs/ablations/seeded_loose_poses.yaml

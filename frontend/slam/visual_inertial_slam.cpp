@@ -813,7 +813,7 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   ++counters_.inertial_init_attempts;
   InertialInitInput input = inertialInput(map, chain);
   if (scale_from_seed_) input.log_scale_prior_sigma = params_.seeding.seed_log_scale_sigma;
-  const InertialInitResult result = initializeInertial(input, params_.inertial);
+  const InertialInitResult result = initializeInertial(input, inertialInitParams());
   if (!result.success) {
     counters_.inertial_failure = result.failure;
     return;
@@ -839,6 +839,14 @@ void VisualInertialSlam::tryInertialInitialization(Map& map) {
   if (lost_map_ && !scale_from_seed_) merge_pending_ = true;
 }
 
+InertialInitParams VisualInertialSlam::inertialInitParams() const {
+  InertialInitParams params = params_.inertial;
+  if (scale_from_seed_ && params_.seeded_visual_position_sigma_m > 0.0) {
+    params.visual_position_sigma_m = params_.seeded_visual_position_sigma_m;
+  }
+  return params;
+}
+
 // The points the seed put at its median range: they held the rotation at rest; in motion their
 // guessed depths pull the poses, so they go once the IMU measures the scale (the walk has given its own
 // points by then).
@@ -855,7 +863,7 @@ void VisualInertialSlam::dropUnmeasuredSeedPoints(Map& map) {
 }
 
 bool VisualInertialSlam::rescaleByImu(Map& map, const std::vector<KeyFrameId>& chain) {
-  const InertialInitResult result = initializeInertial(inertialInput(map, chain), params_.inertial);
+  const InertialInitResult result = initializeInertial(inertialInput(map, chain), inertialInitParams());
   const double t = map.keyFrame(chain.back()).t;
   if (!result.success) {
     spdlog::debug("the IMU keeps the scale at t={:.2f} s: {}", t, result.failure);

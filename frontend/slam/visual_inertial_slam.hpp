@@ -111,6 +111,13 @@ struct VisualInertialSlamParams {
   // measurement comes about 0.5 s into the walk, at the 0.1 a monocular map accepts after 2 s of it
   // (ours: 0.03, what that monocular window gave on the demo tours).
   double seeded_scale_confirm_sigma = 0.03;
+  // The keyframe poses' position sigma in the inertial-only MAP of a seeded map until the IMU first
+  // measures its scale, in place of inertial.visual_position_sigma_m (0: that one). Their path, tracked
+  // against points the seed put at one guessed range, is bent, not only scaled; held at 2 mm the MAP
+  // can read the bend as an accelerometer bias (up to 0.46 m/s^2 on floor_2-2025-10-28). 1 cm
+  // (configs/ablations/seeded_loose_poses.yaml) fixed that but brought failures of its own, so it is
+  // not the default (docs/frontend.md).
+  double seeded_visual_position_sigma_m = 0.0;
   std::vector<double> inertial_refine_after_s{5.0, 15.0};  // ORB-SLAM3's VIBA 1 and 2
   bool refine_scale = true;  // inertial-only scale and gravity before those BAs (off: the full BA alone)
   int full_ba_iterations = 20;
@@ -271,6 +278,8 @@ class VisualInertialSlam {
   // A seeded map whose scale the IMU has not observed yet: try again (rate-limited).
   void checkSeededScale(Map& map, KeyFrameId keyframe);
   void dropUnmeasuredSeedPoints(Map& map);
+  // The inertial-only MAP's parameters for the active map: looser poses while its scale is the seed's.
+  InertialInitParams inertialInitParams() const;
   // False once the map is held in a frame it must keep: on the plan, or merged into a lost map.
   bool rescaleAllowed(const Map& map) const;
   // Tries the cross-camera seeding on one frame; true when it built the map.

@@ -40,6 +40,8 @@ VisualInertialSlamParams VisualInertialSlamParams::fromConfig(const ConfigNode& 
   p.seeded_scale_check_interval_s =
       node.getInRange<double>("seeded_scale_check_interval_s", p.seeded_scale_check_interval_s, 0.0, 60.0);
   p.seeded_scale_confirm_sigma = node.getInRange<double>("seeded_scale_confirm_sigma", p.seeded_scale_confirm_sigma, 1e-4, 1.0);
+  p.seeded_visual_position_sigma_m =
+      node.getInRange<double>("seeded_visual_position_sigma_m", p.seeded_visual_position_sigma_m, 0.0, 10.0);
   p.inertial_refine_after_s = node.get<std::vector<double>>("inertial_refine_after_s", p.inertial_refine_after_s);
   p.refine_scale = node.get<bool>("refine_scale", p.refine_scale);
   p.full_ba_iterations = node.getInRange<int>("full_ba_iterations", p.full_ba_iterations, 1, 1000);

@@ -98,6 +98,17 @@ LoopDetectionParams immediate() {
   return p;
 }
 
+// The revisit's last view again half a second later, as the keyframe after it, known to `detector`.
+KeyFrameId addTheRevisitHalfASecondLater(RevisitedPlace& s, LoopDetector& detector) {
+  KeyFrame after = s.map.keyFrame(s.ids[3]);
+  after.t = 30.5;
+  after.previous = s.ids[3];
+  after.points.clear();
+  const KeyFrameId id = s.map.addKeyFrame(after);
+  detector.add(s.map.keyFrame(id));
+  return id;
+}
+
 TEST(LoopDetector, FindsTheRevisitAndWhereTheKeyFrameIsByTheOldMap) {
   RevisitedPlace s;
   LoopDetector detector(s.vocabulary(), immediate());
@@ -135,12 +146,7 @@ TEST(LoopDetector, TheKeyFrameAfterConfirmsWhatTheOneBeforeCouldNot) {
   EXPECT_FALSE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
   EXPECT_GE(detector.counts().refused_consistency, 1u);
   const std::size_t verifications = detector.counts().verifications;
-  KeyFrame after = s.map.keyFrame(s.ids[3]);  // the same view half a second later
-  after.t = 30.5;
-  after.previous = s.ids[3];
-  after.points.clear();
-  const KeyFrameId id = s.map.addKeyFrame(after);
-  detector.add(s.map.keyFrame(id));
+  const KeyFrameId id = addTheRevisitHalfASecondLater(s, detector);
   const std::optional<DetectedLoop> loop = detector.detect(s.map, id, {}, s.rig, {});
   ASSERT_TRUE(loop);
   EXPECT_EQ(detector.counts().verifications, verifications) << "confirmed as the waiting place, not a candidate";
@@ -159,12 +165,7 @@ TEST(LoopDetector, AConfirmedPlaceEndsAtAKeyFrameTheMapStillHas) {
     LoopDetector detector(s.vocabulary(), immediate());
     for (const KeyFrameId id : s.ids) detector.add(s.map.keyFrame(id));
     EXPECT_FALSE(detector.detect(s.map, s.ids[3], {}, s.rig, {}));
-    KeyFrame after = s.map.keyFrame(s.ids[3]);
-    after.t = 30.5;
-    after.previous = s.ids[3];
-    after.points.clear();
-    const KeyFrameId id = s.map.addKeyFrame(after);
-    detector.add(s.map.keyFrame(id));
+    const KeyFrameId id = addTheRevisitHalfASecondLater(s, detector);
     s.map.eraseKeyFrame(s.ids[culled]);
     const std::optional<DetectedLoop> loop = detector.detect(s.map, id, {}, s.rig, {});
     ASSERT_TRUE(loop) << "culled keyframe " << culled;

@@ -282,25 +282,31 @@ const std::string& loopTour() {
   return dataset;
 }
 
-// The revisit is recognized, verified on both cameras and closed, by the few millimetres the demo's
-// drift leaves, and the closed trajectory is as accurate as the open one.
-TEST(LoopClosing, ClosesTheLoopOfATourBackToItsStart) {
+// The tour with 4 s of black frames from 14 s: the track is lost, a second map starts and is merged into
+// the first by dead reckoning over the dark, its seam centimetres off (0.04-0.23 m over three seeds,
+// benchmarks/results/merging.md). At the return to the start the revisit is recognized, verified on
+// both cameras and closed, and takes the seam's error out of the map. On the tour without the dark the
+// drift is millimetres and tracking finds the start's points again by itself, so whether a loop is left
+// to close there depends on the last details of the estimate, not on loop closing.
+TEST(LoopClosing, ClosesTheLoopThatTakesAMergeSeamsErrorOut) {
   const std::string dir = test::scratchDir();
-  const std::string& dataset = loopTour();
+  const std::string dataset = copyDataset(loopTour(), dir + "/dark");
+  blackenFrames(dataset, 210, 270);
   const nlohmann::json closed = runVio(dataset, dir + "/closed");
-  const nlohmann::json& loops = closed["modules"]["slam"]["loop_closing"];
+  const nlohmann::json& slam = closed["modules"]["slam"];
+  EXPECT_EQ(slam["maps_merged"].get<std::size_t>(), 1u) << "merged through the IMU over the dark";
+  const nlohmann::json& loops = slam["loop_closing"];
   ASSERT_TRUE(loops["enabled"].get<bool>()) << "configs/vio.yaml closes loops";
   EXPECT_GE(loops["loops_closed"].get<std::size_t>(), 1u) << loops.dump(1);
-  for (const auto& shift : loops["correction_shift_m"]) EXPECT_LT(shift.get<double>(), 0.1) << loops.dump(1);  // 0.002 m
   const nlohmann::json open = runVio(dataset, dir + "/open", {"modules.slam.params.slam.loop_closing.enabled=false"});
   EXPECT_FALSE(open["modules"]["slam"]["loop_closing"]["enabled"].get<bool>());
   const eval::TrajectoryEvaluation with_loops = evaluate(dataset, dir + "/closed");
   const eval::TrajectoryEvaluation without = evaluate(dataset, dir + "/open");
   EXPECT_GE(with_loops.coverage, 0.99);
+  // When written: three loops, the first moving the map 0.13-0.19 m; APE 3D 0.022-0.030 m closed,
+  // 0.073-0.098 m open (two builds of the SLAM).
   EXPECT_LT(with_loops.ape_3d.rmse, 0.05);
-  // The demo drifts by millimetres: the loop has nothing to gain here and must not cost (0.016 against
-  // 0.012 m when written; the full BA after it moves the estimate by a few millimetres).
-  EXPECT_LT(with_loops.ape_3d.rmse, without.ape_3d.rmse + 0.01);
+  EXPECT_LT(with_loops.ape_3d.rmse, without.ape_3d.rmse) << "the loop takes the seam's error out";
 }
 
 // Map merging through place recognition: the same tour with 4 s of black frames from 14 s, so the track

@@ -15,6 +15,11 @@
 namespace mvp {
 namespace {
 
+// The MAP is solved again while the scale it finds is more than this (in log) off the one its pose
+// sigma was converted at: 1 % of the scale changes the sigma by 1 %, well inside what 2 mm states.
+constexpr double kSigmaScaleAgreement = 0.01;
+constexpr int kMaxSigmaPasses = 4;
+
 struct LinearGuess {
   std::vector<Eigen::Vector3d> velocities;
   Eigen::Vector3d gravity;  // vector, visual frame
@@ -93,33 +98,44 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
     return result;
   }
 
-  Values values;
-  FactorGraph graph;
   // The keyframe poses are not fixed but held by priors at the visual map's values: fixed poses would
-  // put the map's noise into the IMU residuals scaled by s, and a smaller scale would look better.
-  const double sigma_position_visual = params.visual_position_sigma_m / guess.scale;
+  // put the map's noise into the IMU residuals scaled by s, and a smaller scale would look better. Their
+  // sigma is metric, so in the visual map's units it depends on the scale being estimated. Converted at
+  // the linear guess's scale, the problem itself moved with the guess (a seeded synthetic window ended at
+  // 0.88 or 0.94 of the true scale by the weight of the guess's prior row alone). So the MAP is solved
+  // again, from its answer, with the sigma at the scale it found, until the two agree.
+  Values values;
   for (std::size_t k = 0; k < n; ++k) {
     values.insertPose(X(k), input.visual_poses[k]);
     values.insertVelocity(V(k), guess.velocities[k]);
-    graph.emplace<PosePriorFactor>(X(k), input.visual_poses[k], params.visual_rotation_sigma_rad,
-                                   sigma_position_visual);
   }
   values.insertBias(B(0), input.bias_prior);
   values.insertGravityDirection(G(0), guess.gravity.normalized());
   values.insertScale(S(0), guess.scale);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    graph.emplace<ImuGravityScaleFactor>(std::vector<Key>{X(k), V(k), X(k + 1), V(k + 1), B(0), G(0), S(0)},
-                                         input.preintegrations[k], params.gravity_magnitude);
-  }
-  graph.emplace<BiasPriorFactor>(B(0), input.bias_prior, params.sigma_gyro_bias, params.sigma_accel_bias);
   const bool scale_known = input.log_scale_prior_sigma > 0.0;
-  if (scale_known) graph.emplace<ScalePriorFactor>(S(0), 1.0, input.log_scale_prior_sigma);
-
   OptimizerOptions options;
   options.linear_solver = ceres::DENSE_QR;  // a few dozen variables, all coupled through G and S
   options.max_iterations = params.max_iterations;
   Optimizer optimizer(options);
-  const OptimizationSummary summary = optimizer.optimize(graph, values);
+  OptimizationSummary summary;
+  double sigma_scale = guess.scale;  // the scale the poses' metric sigma is converted at
+  for (int pass = 0; pass < kMaxSigmaPasses; ++pass) {
+    FactorGraph graph;
+    for (std::size_t k = 0; k < n; ++k) {
+      graph.emplace<PosePriorFactor>(X(k), input.visual_poses[k], params.visual_rotation_sigma_rad,
+                                     params.visual_position_sigma_m / sigma_scale);
+    }
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      graph.emplace<ImuGravityScaleFactor>(std::vector<Key>{X(k), V(k), X(k + 1), V(k + 1), B(0), G(0), S(0)},
+                                           input.preintegrations[k], params.gravity_magnitude);
+    }
+    graph.emplace<BiasPriorFactor>(B(0), input.bias_prior, params.sigma_gyro_bias, params.sigma_accel_bias);
+    if (scale_known) graph.emplace<ScalePriorFactor>(S(0), 1.0, input.log_scale_prior_sigma);
+    summary = optimizer.optimize(graph, values);
+    const double found = values.scale(S(0));
+    if (!summary.usable || !(found > 0.0) || std::abs(std::log(found / sigma_scale)) < kSigmaScaleAgreement) break;
+    sigma_scale = found;
+  }
   result.final_cost = summary.final_cost;
   result.scale = values.scale(S(0));
   result.gravity_visual = values.gravityDirection(G(0));

@@ -140,6 +140,23 @@ TEST(InertialInitializer, AScalePriorDoesNotHideWhatTheImuObserves) {
   EXPECT_NEAR(r.scale / kScale, 1.0, 0.05);
 }
 
+// The map's unit is arbitrary (a seed's guess), the walk and the IMU are not: what the IMU tells of the
+// scale, beside the seed's prior, must not depend on the unit. With the keyframes' sigma converted at the
+// linear guess's scale, the same 2 s walk in a map 2.5 and 0.47 times metric gave an IMU sigma(log s) of
+// 0.098 and 0.035.
+TEST(InertialInitializer, WhatTheImuSaysOfTheScaleDoesNotDependOnTheMapUnit) {
+  std::vector<double> imu_sigmas;
+  for (double metric_per_unit : {kScale, 0.47}) {
+    Window w = window(1.0, 2.0, trueBias(), 0.002);
+    for (SE3& pose : w.input.visual_poses) pose = SE3(pose.rotation(), pose.translation() * kScale / metric_per_unit);
+    w.input.log_scale_prior_sigma = 0.3;  // the seed's prior: the map is metric, give or take 30 %
+    const InertialInitResult r = initializeInertial(w.input, InertialInitParams{});
+    ASSERT_TRUE(r.success) << r.failure;
+    imu_sigmas.push_back(r.imu_log_scale_sigma);
+  }
+  EXPECT_NEAR(imu_sigmas[0] / imu_sigmas[1], 1.0, 0.1);
+}
+
 TEST(InertialInitializer, BadInputIsAnError) {
   Window w = window(1.0, 1.0, ImuBias());
   w.input.preintegrations.pop_back();

@@ -282,6 +282,14 @@ const std::string& loopTour() {
   return dataset;
 }
 
+// A copy of the loop tour in `dir` with its frames of 14-18 s black (demo_loop_dark.yaml's fault): the
+// track is lost for good and a second map starts.
+std::string loopTourWithTheLightsOut(const std::string& dir) {
+  const std::string dataset = copyDataset(loopTour(), dir + "/dark");
+  blackenFrames(dataset, 210, 270);
+  return dataset;
+}
+
 // The tour with 4 s of black frames from 14 s: the track is lost, a second map starts and is merged into
 // the first by dead reckoning over the dark, its seam centimetres off (0.04-0.23 m over three seeds,
 // benchmarks/results/merging.md). At the return to the start the revisit is recognized, verified on
@@ -290,8 +298,7 @@ const std::string& loopTour() {
 // to close there depends on the last details of the estimate, not on loop closing.
 TEST(LoopClosing, ClosesTheLoopThatTakesAMergeSeamsErrorOut) {
   const std::string dir = test::scratchDir();
-  const std::string dataset = copyDataset(loopTour(), dir + "/dark");
-  blackenFrames(dataset, 210, 270);
+  const std::string dataset = loopTourWithTheLightsOut(dir);
   const nlohmann::json closed = runVio(dataset, dir + "/closed");
   const nlohmann::json& slam = closed["modules"]["slam"];
   EXPECT_EQ(slam["maps_merged"].get<std::size_t>(), 1u) << "merged through the IMU over the dark";
@@ -315,8 +322,7 @@ TEST(LoopClosing, ClosesTheLoopThatTakesAMergeSeamsErrorOut) {
 // has its pose in that frame. Without either merge the first map's frames lose theirs.
 TEST(MapMerging, JoinsTheMapStartedAfterALossToTheFirstWhereItRevisitsIt) {
   const std::string dir = test::scratchDir();
-  const std::string dataset = copyDataset(loopTour(), dir + "/dark");
-  blackenFrames(dataset, 210, 270);
+  const std::string dataset = loopTourWithTheLightsOut(dir);
   const nlohmann::json report = runVio(dataset, dir + "/merged", {"modules.slam.params.slam.merge_maps=false"});
   const nlohmann::json& slam = report["modules"]["slam"];
   EXPECT_EQ(slam["map_resets"].get<std::size_t>(), 1u) << slam.dump(1);

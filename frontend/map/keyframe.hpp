@@ -38,6 +38,15 @@ struct KeyFrame {
 
   // Pose of rig camera `camera` in the world.
   SE3 T_world_cam(const SE3& T_imu_cam) const { return T_world_imu * T_imu_cam; }
+  // The body state, as the IMU predicts from.
+  NavState navState() const {
+    NavState state;
+    state.t = t;
+    state.R_world_imu = T_world_imu.rotation();
+    state.p_world = T_world_imu.translation();
+    state.v_world = velocity;
+    return state;
+  }
 };
 
 }  // namespace mvp

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/geometry/gravity.hpp"
 #include "core/io/project_file.hpp"
+#include "frontend/inertial/inertial_alignment.hpp"
 #include "frontend/matching/projection_matcher.hpp"
 #include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/plan_correction.hpp"
@@ -24,15 +25,6 @@ namespace {
 // Keyframes sharing this many points are covisible neighbours in the published map view (ORB-SLAM3's
 // covisibility-graph edge threshold).
 constexpr int kCovisibilityMinShared = 15;
-
-NavState navState(const KeyFrame& keyframe) {
-  NavState state;
-  state.t = keyframe.t;
-  state.R_world_imu = keyframe.T_world_imu.rotation();
-  state.p_world = keyframe.T_world_imu.translation();
-  state.v_world = keyframe.velocity;
-  return state;
-}
 
 cv::Mat grayscale(const cv::Mat& image) {
   if (image.channels() == 1) return image;
@@ -389,7 +381,7 @@ void VisualInertialSlam::relocatePremapFrames(Map& map) {
   const KeyFrame& first = map.keyFrames().begin()->second;
   double earliest_t = first.t;
   for (const PendingFrame& pending : frames) earliest_t = std::min(earliest_t, pending.frame.t);
-  const RestBoundedDeadReckoning dead_reckoning(imu_, navState(first), first.bias, preintegration_, earliest_t);
+  const RestBoundedDeadReckoning dead_reckoning(imu_, first.navState(), first.bias, preintegration_, earliest_t);
   if (dead_reckoning.restEnd()) spdlog::debug("the walk before the map began from rest at t={:.2f} s", *dead_reckoning.restEnd());
   std::vector<MapPointId> points;
   for (const auto& [id, point] : map.mapPoints()) points.push_back(id);
@@ -409,7 +401,7 @@ VisualInertialSlam::Prediction VisualInertialSlam::predictPose(double t) const {
   if (inertial_initialized_) {
     const KeyFrame& kf = map.keyFrame(*last_keyframe_);
     if (t > kf.t && imu_.covers(kf.t, t)) {
-      const NavState state = navState(kf);
+      const NavState state = kf.navState();
       const auto preintegrated = imu_.preintegrate(kf.t, t, kf.bias, preintegration_);
       const SE3 pose = preintegrated->predict(state, kf.bias).pose();
       // The preintegration's own noise plus what it does not hold: the keyframe's pose and velocity.
@@ -658,7 +650,7 @@ KeyFrameId VisualInertialSlam::insertKeyFrame(Map& map, const RigFrame& frame, c
   kf.cameras = frame.cameras;
   kf.previous = last.id;
   kf.preintegration = imu_.preintegrate(last.t, frame.t, last.bias, preintegration_);
-  kf.velocity = inertial_initialized_ ? kf.preintegration->predict(navState(last), last.bias).v_world
+  kf.velocity = inertial_initialized_ ? kf.preintegration->predict(last.navState(), last.bias).v_world
                                       : Eigen::Vector3d((tracked.T_world_imu.translation() - last.T_world_imu.translation()) /
                                                         (frame.t - last.t));
   const KeyFrameId id = map.addKeyFrame(std::move(kf));
@@ -749,12 +741,12 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
 
   const std::unique_lock lock(map.mutex());
   if (!inertial_initialized_) {
-    tryInertialInitialization(map);
+    tryInertialInitialization(map, keyframe);
   } else if (scale_from_seed_ || seed_scale_unconfirmed_) {
     checkSeededScale(map, keyframe);
   } else if (refinements_done_ < params_.inertial_refine_after_s.size() &&
              map.keyFrame(keyframe).t - inertial_init_time_ >= params_.inertial_refine_after_s[refinements_done_]) {
-    refineInertial(map);
+    refineInertial(map, keyframe);
     ++refinements_done_;
   }
   if (params_.cull_keyframes) cullKeyFrames(map, keyframe);
@@ -805,8 +797,12 @@ std::vector<KeyFrameId> VisualInertialSlam::keyFrameChain(const Map& map, KeyFra
   return chain;
 }
 
-void VisualInertialSlam::tryInertialInitialization(Map& map) {
-  const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
+// The window ends at the keyframe local mapping has just processed, not at tracking's newest: a keyframe
+// still waiting for the mapper has a pose from tracking alone, and on the threaded floor_2-2025-10-28
+// clip one such keyframe at the end of the window made the MAP read accelerometer biases of 0.06-1.85
+// m/s^2 (true about 0.06; the 7 windows without one gave 0.061-0.075).
+void VisualInertialSlam::tryInertialInitialization(Map& map, KeyFrameId mapped) {
+  const std::vector<KeyFrameId> chain = keyFrameChain(map, mapped, map.keyFrames().size());
   const int min_keyframes = scale_from_seed_ ? params_.seeded_inertial_init_min_keyframes : params_.inertial_init_min_keyframes;
   if (chain.size() < static_cast<std::size_t>(min_keyframes)) return;
   if (map.keyFrame(chain.back()).t - map.keyFrame(chain.front()).t < params_.inertial_init_after_s) return;
@@ -904,31 +900,33 @@ void VisualInertialSlam::checkSeededScale(Map& map, KeyFrameId keyframe) {
   if (rescaleByImu(map, keyFrameChain(map, keyframe, map.keyFrames().size()))) fullInertialBundleAdjustment(map, *last_keyframe_);
 }
 
-// Metric and gravity-aligned: scale about the initializing camera's centres (the lever arm T_imu_cam
-// is metric already), then rotate by R_world_visual; velocities and the bias from the MAP. Frames keep
-// their world pose through the change of their reference keyframe.
+// The map into the MAP's metric, gravity-aligned frame (inertial_alignment.hpp), with the keyframes
+// tracking added after the window (local mapping has not reached them). Frames keep their world pose
+// through the change of their reference keyframe; those after the window's newest keyframe take the
+// IMU's, as the keyframes after it do (on demo_dark, threaded, two frames tracked there on a failing
+// view were 18 m off).
 void VisualInertialSlam::applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain,
                                                 const InertialInitResult& result) {
   const Eigen::Vector3d lever = rig_.cameras[static_cast<std::size_t>(params_.initializer.camera)].T_imu_cam.translation();
-  const auto transform = [&](const SE3& T) {
-    const Eigen::Matrix3d R = result.R_world_visual * T.rotation();
-    const Eigen::Vector3d centre = result.R_world_visual * (result.scale * (T.translation() + T.rotation() * lever));
-    return SE3(R, centre - R * lever);
-  };
+  std::vector<KeyFrameId> newer;
+  for (std::optional<KeyFrameId> k = last_keyframe_; k && map.hasKeyFrame(*k) && *k != chain.back(); k = map.keyFrame(*k).previous) {
+    newer.push_back(*k);
+  }
+  std::reverse(newer.begin(), newer.end());
+  if (!newer.empty() && map.keyFrame(newer.front()).previous != chain.back()) newer.clear();  // not the window's successors
   const std::lock_guard frames_lock(frames_mutex_);
   std::vector<std::optional<SE3>> frame_poses;
   for (std::size_t i = 0; i < frames_.size(); ++i) frame_poses.push_back(framePoseUnlocked(map, i));
-  for (std::size_t k = 0; k < chain.size(); ++k) {
-    KeyFrame& kf = map.keyFrame(chain[k]);
-    kf.T_world_imu = transform(kf.T_world_imu);
-    kf.velocity = result.R_world_visual * result.velocities_visual[k];
-    kf.bias = result.bias;
-    if (kf.preintegration) kf.preintegration->reintegrate(result.bias);
-  }
-  for (const auto& [id, point] : map.mapPoints()) map.mapPoint(id).position = result.R_world_visual * (result.scale * point.position);
+  alignMapToInertial(map, chain, newer, result, lever);
+  const KeyFrame& newest = map.keyFrame(chain.back());
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     if (!frame_poses[i] || !frames_[i].reference) continue;
-    frames_[i].T_reference_imu = map.keyFrame(*frames_[i].reference).T_world_imu.inverse() * transform(*frame_poses[i]);
+    SE3 T_world_imu = alignedPose(*frame_poses[i], result, lever);
+    if (frames_[i].t > newest.t) {
+      const auto predicted = imu_.propagate(newest.navState(), newest.bias, frames_[i].t, preintegration_.gravity);
+      if (predicted) T_world_imu = SE3(predicted->R_world_imu, predicted->p_world);
+    }
+    frames_[i].T_reference_imu = map.keyFrame(*frames_[i].reference).T_world_imu.inverse() * T_world_imu;
   }
 }
 
@@ -947,8 +945,8 @@ InertialInitInput VisualInertialSlam::inertialInput(const Map& map, const std::v
 // the longer map, which observes scale and gravity better; the map is rescaled and re-levelled by its
 // answer, then the full inertial BA runs. After a plan correction the map is held in the plan frame
 // (its keyframes carry plan priors), so only the full BA runs then.
-void VisualInertialSlam::refineInertial(Map& map) {
-  const std::vector<KeyFrameId> chain = keyFrameChain(map, *last_keyframe_, map.keyFrames().size());
+void VisualInertialSlam::refineInertial(Map& map, KeyFrameId mapped) {
+  const std::vector<KeyFrameId> chain = keyFrameChain(map, mapped, map.keyFrames().size());
   if (params_.refine_scale && chain.size() >= 3) rescaleByImu(map, chain);
   fullInertialBundleAdjustment(map, *last_keyframe_);
 }
@@ -985,7 +983,7 @@ void VisualInertialSlam::resetMap() {
     const Map& map = atlas_.activeMap();
     const std::shared_lock lock(map.mutex());
     const KeyFrame& last = map.keyFrame(*last_keyframe_);
-    lost_map_ = LostMap{map.id(), last.id, navState(last), last.bias};
+    lost_map_ = LostMap{map.id(), last.id, last.navState(), last.bias};
   }
   if (loop_detector_ && params_.loop_closing.merge_maps && inertial_initialized_ && last_keyframe_) {
     const std::lock_guard lock(loop_mutex_);
@@ -1101,7 +1099,7 @@ std::optional<SE3> VisualInertialSlam::propagatedPose(double t) const {
     if (!nearest || std::abs(kf.t - t) < std::abs(nearest->t - t)) nearest = &kf;
   }
   if (!nearest || std::abs(nearest->t - t) > params_.max_dead_reckoning_s) return std::nullopt;
-  const std::optional<NavState> propagated = imu_.propagate(navState(*nearest), nearest->bias, t, preintegration_.gravity);
+  const std::optional<NavState> propagated = imu_.propagate(nearest->navState(), nearest->bias, t, preintegration_.gravity);
   if (!propagated) return std::nullopt;
   return propagated->pose();
 }

@@ -269,10 +269,10 @@ class VisualInertialSlam {
   void cullPoints(Map& map, KeyFrameId keyframe);
   // `newest` and its IMU predecessors, at most max_length, oldest first.
   std::vector<KeyFrameId> keyFrameChain(const Map& map, KeyFrameId newest, std::size_t max_length) const;
-  void tryInertialInitialization(Map& map);
+  void tryInertialInitialization(Map& map, KeyFrameId mapped);
   InertialInitInput inertialInput(const Map& map, const std::vector<KeyFrameId>& chain) const;
   void applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain, const InertialInitResult& result);
-  void refineInertial(Map& map);
+  void refineInertial(Map& map, KeyFrameId mapped);
   // The map's scale from the IMU alone, the seed's prior dropped; true when it was observed and applied.
   bool rescaleByImu(Map& map, const std::vector<KeyFrameId>& chain);
   // A seeded map whose scale the IMU has not observed yet: try again (rate-limited).

@@ -26,6 +26,12 @@ namespace {
 // covisibility-graph edge threshold).
 constexpr int kCovisibilityMinShared = 15;
 
+// A frame's tracked pose and the IMU's propagation from its keyframe's state just after the IMU
+// initialization, a keyframe interval apart at most (0.25 s before it), each agree with the truth to a
+// few centimetres; 10 cm apart, the tracked one is stale (a local BA changed the map's unit since it was
+// tracked) or was tracked on a failing view.
+constexpr double kMaxFrameImuDisagreement_m = 0.1;
+
 cv::Mat grayscale(const cv::Mat& image) {
   if (image.channels() == 1) return image;
   cv::Mat gray;
@@ -901,10 +907,12 @@ void VisualInertialSlam::checkSeededScale(Map& map, KeyFrameId keyframe) {
 }
 
 // The map into the MAP's metric, gravity-aligned frame (inertial_alignment.hpp), with the keyframes
-// tracking added after the window (local mapping has not reached them). Frames keep their world pose
-// through the change of their reference keyframe; those after the window's newest keyframe take the
-// IMU's, as the keyframes after it do (on demo_dark, threaded, two frames tracked there on a failing
-// view were 18 m off).
+// tracking added after the window (local mapping has not reached them). A frame after its reference
+// keyframe whose tracked pose disagrees with the IMU's propagation from that keyframe's new state takes
+// the propagation: its pose relative to the keyframe is in the map's unit of when it was tracked, and a
+// local BA can have changed that unit since (demo_dark's second map: from 0.068 to 0.69 m; the frames
+// sawed by up to 1.7 m). Frames after the window's newest keyframe had tracking alone: they take the
+// propagation from it, as the keyframes after it do (two on a failing view were 18 m off).
 void VisualInertialSlam::applyInertialAlignment(Map& map, const std::vector<KeyFrameId>& chain,
                                                 const InertialInitResult& result) {
   const Eigen::Vector3d lever = rig_.cameras[static_cast<std::size_t>(params_.initializer.camera)].T_imu_cam.translation();
@@ -921,12 +929,18 @@ void VisualInertialSlam::applyInertialAlignment(Map& map, const std::vector<KeyF
   const KeyFrame& newest = map.keyFrame(chain.back());
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     if (!frame_poses[i] || !frames_[i].reference) continue;
+    const KeyFrame& reference = map.keyFrame(*frames_[i].reference);
     SE3 T_world_imu = alignedPose(*frame_poses[i], result, lever);
     if (frames_[i].t > newest.t) {
       const auto predicted = imu_.propagate(newest.navState(), newest.bias, frames_[i].t, preintegration_.gravity);
       if (predicted) T_world_imu = SE3(predicted->R_world_imu, predicted->p_world);
+    } else if (frames_[i].t > reference.t) {
+      const auto predicted = imu_.propagate(reference.navState(), reference.bias, frames_[i].t, preintegration_.gravity);
+      if (predicted && (predicted->p_world - T_world_imu.translation()).norm() > kMaxFrameImuDisagreement_m) {
+        T_world_imu = SE3(predicted->R_world_imu, predicted->p_world);
+      }
     }
-    frames_[i].T_reference_imu = map.keyFrame(*frames_[i].reference).T_world_imu.inverse() * T_world_imu;
+    frames_[i].T_reference_imu = reference.T_world_imu.inverse() * T_world_imu;
   }
 }
 

@@ -931,12 +931,11 @@ void VisualInertialSlam::applyInertialAlignment(Map& map, const std::vector<KeyF
     if (!frame_poses[i] || !frames_[i].reference) continue;
     const KeyFrame& reference = map.keyFrame(*frames_[i].reference);
     SE3 T_world_imu = alignedPose(*frame_poses[i], result, lever);
-    if (frames_[i].t > newest.t) {
-      const auto predicted = imu_.propagate(newest.navState(), newest.bias, frames_[i].t, preintegration_.gravity);
-      if (predicted) T_world_imu = SE3(predicted->R_world_imu, predicted->p_world);
-    } else if (frames_[i].t > reference.t) {
-      const auto predicted = imu_.propagate(reference.navState(), reference.bias, frames_[i].t, preintegration_.gravity);
-      if (predicted && (predicted->p_world - T_world_imu.translation()).norm() > kMaxFrameImuDisagreement_m) {
+    const bool after_window = frames_[i].t > newest.t;
+    if (after_window || frames_[i].t > reference.t) {
+      const KeyFrame& source = after_window ? newest : reference;
+      const auto predicted = imu_.propagate(source.navState(), source.bias, frames_[i].t, preintegration_.gravity);
+      if (predicted && (after_window || (predicted->p_world - T_world_imu.translation()).norm() > kMaxFrameImuDisagreement_m)) {
         T_world_imu = SE3(predicted->R_world_imu, predicted->p_world);
       }
     }

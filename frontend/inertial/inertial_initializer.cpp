@@ -92,8 +92,9 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
     throw Error("inertial initialization", "", "needs one preintegration per consecutive keyframe pair");
   }
   InertialInitResult result;
+  const auto plausible = [&params](double scale) { return scale > params.min_scale && scale < params.max_scale; };
   const LinearGuess guess = linearGuess(input);
-  if (!(guess.scale > params.min_scale && guess.scale < params.max_scale) || guess.gravity.norm() < 1e-6) {
+  if (!plausible(guess.scale) || guess.gravity.norm() < 1e-6) {
     result.failure = "the linear alignment gives no positive scale (" + std::to_string(guess.scale) + ")";
     return result;
   }
@@ -133,7 +134,9 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
     if (scale_known) graph.emplace<ScalePriorFactor>(S(0), 1.0, input.log_scale_prior_sigma);
     summary = optimizer.optimize(graph, values);
     const double found = values.scale(S(0));
-    if (!summary.usable || !(found > 0.0) || std::abs(std::log(found / sigma_scale)) < kSigmaScaleAgreement) break;
+    // Outside the plausible range the window is refused below; solving again with the sigma converted
+    // at such a scale (tour_floor_EG's seeded start found 1.6e-12) let the solver step to infinity.
+    if (!summary.usable || !plausible(found) || std::abs(std::log(found / sigma_scale)) < kSigmaScaleAgreement) break;
     sigma_scale = found;
   }
   result.final_cost = summary.final_cost;
@@ -144,6 +147,10 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
   for (std::size_t k = 0; k < n; ++k) result.velocities_visual.push_back(values.velocity(V(k)));
   if (!summary.usable) {
     result.failure = "the solver failed: " + summary.report;
+    return result;
+  }
+  if (!plausible(result.scale)) {
+    result.failure = "implausible scale " + std::to_string(result.scale);
     return result;
   }
   try {
@@ -163,8 +170,6 @@ InertialInitResult initializeInertial(const InertialInitInput& input, const Iner
   result.scale_observed = result.imu_log_scale_sigma <= params.max_log_scale_sigma;
   if (!scale_known && !result.scale_observed) {
     result.failure = "the scale is not observable enough: sigma(log s) = " + std::to_string(result.log_scale_sigma);
-  } else if (!(result.scale > params.min_scale && result.scale < params.max_scale)) {
-    result.failure = "implausible scale " + std::to_string(result.scale);
   } else if (result.bias.accel.norm() > params.max_accel_bias) {
     result.failure = "implausible accelerometer bias " + std::to_string(result.bias.accel.norm()) + " m/s^2";
   } else {

@@ -157,6 +157,22 @@ TEST(InertialInitializer, WhatTheImuSaysOfTheScaleDoesNotDependOnTheMapUnit) {
   EXPECT_NEAR(imu_sigmas[0] / imu_sigmas[1], 1.0, 0.1);
 }
 
+// A MAP that leaves the plausible range is refused as it stands: solved again with the keyframes' sigma
+// converted at that scale, tour_floor_EG's seeded start (1.6e-12) let the solver step to infinity.
+TEST(InertialInitializer, RefusesAScaleOutsideThePlausibleRange) {
+  Window w = window(1.0, 2.0, trueBias(), 0.002);
+  w.input.log_scale_prior_sigma = 0.3;  // holds the linear guess near 1; the MAP goes to the IMU's kScale
+  InertialInitParams params;
+  params.max_scale = 0.8 * kScale;
+  testing::internal::CaptureStderr();
+  const InertialInitResult r = initializeInertial(w.input, params);
+  const std::string solver_warnings = testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failure.find("implausible scale"), std::string::npos) << r.failure;
+  EXPECT_GT(r.scale, params.max_scale);
+  EXPECT_TRUE(solver_warnings.empty()) << solver_warnings;
+}
+
 TEST(InertialInitializer, BadInputIsAnError) {
   Window w = window(1.0, 1.0, ImuBias());
   w.input.preintegrations.pop_back();

@@ -5,7 +5,6 @@ import os
 import pathlib
 import shutil
 import subprocess
-import tempfile
 
 import yaml
 
@@ -27,26 +26,28 @@ def load_suite(path, subset=""):
     return suite, scenarios
 
 
-def _geometry(folder):
-    """What a render's motion and site are, without what only rendering decides (the walls' visibility)."""
-    walls = json.loads((folder / "walls_gt.json").read_text())["walls"]
-    faces = [{k: w[k] for k in ("id", "p0", "p1", "normal", "class")} for w in walls]
-    return (folder / "groundtruth.tum").read_bytes(), json.dumps(faces)
+def _digest(folder):
+    """The simulator's digest a finished render carries in its scenario.json (None when unfinished or
+    rendered before renders carried one)."""
+    try:
+        return json.loads((folder / "scenario.json").read_text()).get("digest")
+    except (OSError, ValueError):
+        return None
 
 
 def dataset(binary, cache, scenario, seed=None):
     """The scenario's rendered dataset folder in the cache, rendered when missing: <scenario> with the
-    scenario's own seed, <scenario>__seed<N> with seed N. A cached render whose motion or walls differ
-    from what the simulator makes now (checked on a fast run without images) is stale and rendered again."""
+    scenario's own seed, <scenario>__seed<N> with seed N. A cached render whose digest (motion, IMU, site and
+    a dozen frames' pixels) differs from what the simulator makes now, or that never finished, is stale and
+    rendered again."""
     folder = pathlib.Path(cache) / (scenario if seed is None else f"{scenario}__seed{seed}")
     seed_args = [] if seed is None else ["--seed", seed]
-    if (folder / "groundtruth.tum").exists():
-        with tempfile.TemporaryDirectory() as probe:
-            subprocess.run([str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--out", probe,
-                                             "--no-images", *seed_args]], check=True, stdout=subprocess.DEVNULL)
-            if _geometry(pathlib.Path(probe)) == _geometry(folder):
-                return folder
-        print(f"{folder}: stale render (the simulator now makes another motion or site), rendering again", flush=True)
+    if folder.exists():
+        now = subprocess.run([str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--digest", *seed_args]],
+                             check=True, capture_output=True, text=True).stdout.strip()
+        if _digest(folder) == now:
+            return folder
+        print(f"{folder}: stale or unfinished render (the simulator now makes another one), rendering again", flush=True)
         shutil.rmtree(folder)
     run([binary, "simulate", "--scenario", scenario, "--out", folder, *seed_args])
     return folder

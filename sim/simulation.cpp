@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <algorithm>
 #include <future>
 #include <memory>
 #include <sstream>
@@ -68,7 +69,8 @@ nlohmann::json scenarioReport(const SimulatedSite& site, const SimulateSummary& 
                         {"scaffolds", site.furnishing.scaffolds}, {"pipes", site.furnishing.pipes},
                         {"lamps", site.furnishing.lamps}}},
           {"triangles", site.model.triangles.size()},
-          {"render_seconds", summary.render_seconds}};
+          {"render_seconds", summary.render_seconds},
+          {"digest", summary.digest}};
 }
 
 }  // namespace
@@ -92,15 +94,30 @@ Scenario scenarioOf(const SimulateOptions& options) {
 
 }  // namespace
 
-std::string simulatedSiteDigest(const SimulateOptions& options) {
-  const Scenario scenario = scenarioOf(options);
-  // A generated plan is written while the site is built: into a scratch folder, not the dataset's.
-  const fs::path scratch = fs::temp_directory_path() / ("mvp_site_digest_" + std::to_string(::getpid()));
-  fs::create_directories(scratch);
-  const SimulatedSite site = buildSimulatedSite(scenario, scratch.string());
-  fs::remove_all(scratch);
+namespace {
+
+// The frames whose pixels the digest holds: spread evenly over the sequence, a few seconds of rendering.
+constexpr std::size_t kDigestFrames = 12;
+
+// The indices of those frames among `frames`, ascending.
+std::vector<std::size_t> digestFrames(std::size_t frames) {
+  std::vector<std::size_t> picked;
+  for (std::size_t i = 0; i < kDigestFrames && frames > 0; ++i) {
+    const std::size_t f = i * (frames - 1) / (kDigestFrames - 1);
+    if (picked.empty() || picked.back() != f) picked.push_back(f);
+  }
+  return picked;
+}
+
+std::string bytesOf(const cv::Mat& image) {
+  const cv::Mat dense = image.isContinuous() ? image : image.clone();
+  return std::string(reinterpret_cast<const char*>(dense.data), dense.total() * dense.elemSize());
+}
+
+// What the simulator makes of a scenario before rendering: camera motion, 3D site, door cuts, IMU samples.
+std::string siteText(const SimulatedSite& site) {
   std::ostringstream text;
-  text.precision(9);
+  text.precision(17);
   for (const StampedPose& pose : site.groundTruth()) {
     text << pose.t << ' ' << pose.pose.translation().transpose() << ' ' << pose.pose.quaternion().coeffs().transpose()
          << '\n';
@@ -112,7 +129,32 @@ std::string simulatedSiteDigest(const SimulateOptions& options) {
   }
   for (const DoorCut& door : site.doors) text << door.centre.transpose() << ' ' << door.axis.transpose() << '\n';
   for (const ImuSample& s : site.imu.samples) text << s.t << ' ' << s.gyro.transpose() << ' ' << s.accel.transpose() << '\n';
-  return stableHash(text.str());
+  return text.str();
+}
+
+// One rendered view's line in the digest: the hash of its image and label bytes.
+std::string viewText(std::size_t frame, std::size_t camera, const RenderedView& view) {
+  return std::to_string(frame) + ' ' + std::to_string(camera) + ' ' + stableHash(bytesOf(view.image)) + ' ' +
+         stableHash(bytesOf(view.labels)) + '\n';
+}
+
+}  // namespace
+
+std::string simulatedSiteDigest(const SimulateOptions& options) {
+  const Scenario scenario = scenarioOf(options);
+  // A generated plan is written while the site is built: into a scratch folder, not the dataset's.
+  const fs::path scratch = fs::temp_directory_path() / ("mvp_site_digest_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  const SimulatedSite site = buildSimulatedSite(scenario, scratch.string());
+  fs::remove_all(scratch);
+  RenderOptions render_options;
+  render_options.threads = options.threads;
+  const SiteFrames frames(site, render_options);
+  std::string views;
+  for (const std::size_t f : digestFrames(site.frame_times.size())) {
+    for (std::size_t c = 0; c < site.rig.rig.cameras.size(); ++c) views += viewText(f, c, frames.render(c, f));
+  }
+  return stableHash(siteText(site) + views);
 }
 
 SimulateSummary simulateToDataset(const SimulateOptions& options) {
@@ -142,30 +184,19 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     const auto render_start = Clock::now();
     RenderOptions render_options;
     render_options.threads = options.threads;
-    const SiteRenderer renderer(site.model, site.rig.rig.cameras, scenario.appearance, scenario.seed, render_options);
-    // One renderer per textureless interval: the same site with its surfaces' texture turned down.
-    std::vector<std::unique_ptr<SiteRenderer>> plain_renderers;
-    for (const TexturelessInterval& plain : scenario.faults.textureless) {
-      AppearanceParams appearance = scenario.appearance;
-      appearance.texture_contrast = plain.contrast;
-      plain_renderers.push_back(
-          std::make_unique<SiteRenderer>(site.model, site.rig.rig.cameras, appearance, scenario.seed, render_options));
-    }
+    const SiteFrames frames(site, render_options);
+    const std::vector<std::size_t> digest_frames = digestFrames(site.frame_times.size());
+    std::string digest_views;
     const double scale = scenario.rig.resolution_scale;
     const int threshold = static_cast<int>(kVisiblePixelsAtHalfScale * scale * scale / 0.25);
     std::future<void> pending;
     for (std::size_t f = 0; f < site.frame_times.size(); ++f) {
       std::vector<RenderedView> views;
       std::vector<int> seen(site.model.wall_runs.size(), 0);
-      double brightness = 1.0;
-      const double since_start = site.frame_times[f] - site.frame_times.front();
-      const bool dark = scenario.faults.isDark(since_start, &brightness);
-      const TexturelessInterval* plain = scenario.faults.texturelessAt(since_start);
-      const SiteRenderer& frame_renderer =
-          plain ? *plain_renderers[static_cast<std::size_t>(plain - scenario.faults.textureless.data())] : renderer;
+      const bool dark = frames.dark(f);
       for (std::size_t c = 0; c < cameras; ++c) {
-        views.push_back(renderSiteFrame(site, frame_renderer, c, f));
-        if (dark) views.back().image.convertTo(views.back().image, -1, brightness);
+        views.push_back(frames.render(c, f));
+        if (std::binary_search(digest_frames.begin(), digest_frames.end(), f)) digest_views += viewText(f, c, views.back());
         for (std::size_t r = 0; r < seen.size(); ++r) seen[r] = dark ? seen[r] : std::max(seen[r], views.back().wall_run_pixels[r]);
       }
       for (std::size_t r = 0; r < seen.size(); ++r) visibility.frames_seen[r] += seen[r] >= threshold ? 1 : 0;
@@ -180,6 +211,7 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     }
     if (pending.valid()) pending.get();
     summary.render_seconds = secondsSince(render_start);
+    summary.digest = stableHash(siteText(site) + digest_views);
   }
   writer.finish(options.render ? stamps : std::vector<std::int64_t>{});
   if (options.measurements) {

@@ -27,13 +27,15 @@ struct SimulateSummary {
   double duration_s = 0;
   double render_seconds = 0;
   double total_seconds = 0;
+  std::string digest;  // simulatedSiteDigest of the options; empty when no images were rendered
 };
 
 SimulateSummary simulateToDataset(const SimulateOptions& options);
 
-// A hash of what the simulator makes of the options' scenario before rendering: the camera motion, the
-// IMU samples, the 3D site and the door cuts. It changes when the simulator's code does (a cached render of the same YAML
-// is then stale), not only when the scenario does. Costs seconds (no images).
+// A hash of what the simulator makes of the options' scenario: the camera motion, the IMU samples, the 3D
+// site, the door cuts and the pixels and labels of a dozen frames spread over the sequence. It changes when
+// the simulator's code does (a cached render of the same YAML is then stale), not only when the scenario
+// does. Costs seconds (a dozen frame pairs rendered). simulateToDataset writes it into scenario.json.
 std::string simulatedSiteDigest(const SimulateOptions& options);
 
 // The dataset files of a site that are not sensor streams: calib/ (Kalibr files of the scaled rig and the

@@ -16,7 +16,6 @@
 #include "sim/simulated_site.hpp"
 #include "sim/simulation.hpp"
 #include "sim/site_frames.hpp"
-#include "sim/site_renderer.hpp"
 
 namespace fs = std::filesystem;
 
@@ -50,8 +49,7 @@ class SimulatorSource : public SourceModule {
     if (render_images_) {
       RenderOptions options;
       options.threads = threads_;
-      renderer_ = std::make_unique<SiteRenderer>(site_->model, site_->rig.rig.cameras, scenario.appearance,
-                                                 scenario.seed, options);
+      frames_renderer_ = std::make_unique<SiteFrames>(*site_, options);
     }
     spdlog::info("simulator: {} ({} frames, {:.1f} s), dataset files in {}", scenario.name,
                  site_->frame_times.size(), site_->frame_times.back() - site_->frame_times.front(), dir);
@@ -117,9 +115,8 @@ class SimulatorSource : public SourceModule {
     message->t_ns = toNanoseconds(site_->frame_times[event.index]);
     message->t = message->t_ns * 1e-9;
     message->index = event.index;
-    if (renderer_) {
-      message->image =
-          renderSiteFrame(*site_, *renderer_, static_cast<std::size_t>(event.camera), event.index).image;
+    if (frames_renderer_) {
+      message->image = frames_renderer_->render(static_cast<std::size_t>(event.camera), event.index).image;
       if (rotated_[static_cast<std::size_t>(event.camera)]) cv::rotate(message->image, message->image, cv::ROTATE_180);
     }
     if (event.camera == 0) ++frames_;
@@ -132,7 +129,7 @@ class SimulatorSource : public SourceModule {
   bool render_images_ = true;
   int threads_ = 0;
   std::unique_ptr<SimulatedSite> site_;
-  std::unique_ptr<SiteRenderer> renderer_;
+  std::unique_ptr<SiteFrames> frames_renderer_;
   std::vector<Event> schedule_;
   std::vector<bool> rotated_;  // per camera: the rig's rotate_180
   std::size_t next_ = 0;

@@ -31,12 +31,18 @@ std::string tinyDemo(const std::string& dir, const std::string& extra = "") {
   return path;
 }
 
-TEST(Simulation, DemoWritesADatasetTheReaderOpensWithoutSharedData) {
-  const std::string dir = test::scratchDir();
+// The tiny demo's options, written into dir/dataset on two rendering threads.
+SimulateOptions tinyDemoInto(const std::string& dir) {
   SimulateOptions options;
   options.scenario = tinyDemo(dir);
   options.out_dir = dir + "/dataset";
   options.threads = 2;
+  return options;
+}
+
+TEST(Simulation, DemoWritesADatasetTheReaderOpensWithoutSharedData) {
+  const std::string dir = test::scratchDir();
+  const SimulateOptions options = tinyDemoInto(dir);
   const SimulateSummary summary = simulateToDataset(options);
   EXPECT_NEAR(summary.duration_s, 6.0, 0.1);  // the demo renders at 15 Hz
 
@@ -147,6 +153,25 @@ TEST(Simulation, TheSiteDigestIsStableAndFollowsWhatTheSimulatorMakes) {
   options.duration_s.reset();
   options.seed = 99;  // another site and IMU noise
   EXPECT_NE(simulatedSiteDigest(options), digest);
+}
+
+TEST(Simulation, TheSiteDigestSeesThePixelsAndIsWhatTheRenderCarries) {
+  const std::string dir = test::scratchDir();
+  const SimulateOptions options = tinyDemoInto(dir);
+  const SimulateSummary summary = simulateToDataset(options);
+  EXPECT_EQ(summary.digest, simulatedSiteDigest(options));
+  EXPECT_EQ(readJsonFile(options.out_dir + "/scenario.json")["digest"].get<std::string>(), summary.digest);
+
+  // The same motion, IMU and site seen through other image noise: only the pixels tell the two apart.
+  SimulateOptions noisier = options;
+  fs::create_directories(dir + "/noisier");
+  noisier.scenario = tinyDemo(dir + "/noisier", "appearance: {noise_sigma: 5.0}\n");
+  EXPECT_NE(simulatedSiteDigest(noisier), summary.digest);
+
+  SimulateOptions no_images = options;  // no images, no digest: such a folder never passes for a render
+  no_images.render = false;
+  no_images.out_dir = dir + "/no_images";
+  EXPECT_TRUE(simulateToDataset(no_images).digest.empty());
 }
 
 TEST(Simulation, MeasurementsAreWrittenAsLandmarksAndObservations) {

@@ -17,12 +17,12 @@ namespace {
 
 const std::string kScenarios = std::string(MVP_SOURCE_DIR) + "/configs/scenarios";
 
-// The demo at a tiny resolution and 2 s.
-std::string tinyDemo(const std::string& dir) {
+// The demo at a tiny resolution and 2 s, plus `extra` YAML.
+std::string tinyDemo(const std::string& dir, const std::string& extra = "") {
   const std::string path = dir + "/tiny_demo.yaml";
   std::ofstream(path) << "base: " << kScenarios << "/demo.yaml\n"
                       << "rig: {calibration: " << kScenarios << "/demo_rig/imucam.yaml, imu: " << kScenarios
-                      << "/demo_rig/imu.yaml, resolution_scale: 0.08}\nduration_s: 2.0\n";
+                      << "/demo_rig/imu.yaml, resolution_scale: 0.08}\nduration_s: 2.0\n" << extra;
   return path;
 }
 
@@ -64,10 +64,12 @@ TEST(SimulatorSource, RunsDeadReckoningWithoutADataset) {
   EXPECT_EQ(readTum(dir + "/run/simulated/groundtruth.tum").size(), 30u);
 }
 
-TEST(SimulatorSource, EmitsTheMessagesOfTheWrittenDataset) {
+TEST(SimulatorSource, EmitsTheMessagesOfTheWrittenDatasetFaultsIncluded) {
   const std::string dir = test::scratchDir();
   SimulateOptions simulate;
-  simulate.scenario = tinyDemo(dir);
+  // Frames 8-13 dark, 18-23 without texture (15 Hz): both sources must render the faults alike.
+  simulate.scenario = tinyDemo(dir, "faults: {dark: [{start_s: 0.5, duration_s: 0.4}], "
+                                    "textureless: [{start_s: 1.2, duration_s: 0.4}]}\n");
   simulate.out_dir = dir + "/dataset";
   simulate.threads = 1;
   simulateToDataset(simulate);
@@ -77,6 +79,7 @@ TEST(SimulatorSource, EmitsTheMessagesOfTheWrittenDataset) {
       drain("simulator", "scenario: " + simulate.scenario + "\nthreads: 2\n", "", dir + "/live");
   ASSERT_EQ(replayed.size(), simulated.size());
   std::size_t images = 0;
+  std::size_t dark_images = 0;
   for (std::size_t i = 0; i < replayed.size(); ++i) {
     ASSERT_EQ(replayed[i]->t, simulated[i]->t) << "message " << i;
     if (const auto* a = dynamic_cast<const ImuMessage*>(replayed[i].get())) {
@@ -94,9 +97,11 @@ TEST(SimulatorSource, EmitsTheMessagesOfTheWrittenDataset) {
     EXPECT_EQ(a->index, b->index);
     ASSERT_EQ(a->image.size(), b->image.size());
     EXPECT_EQ(cv::norm(a->image, b->image, cv::NORM_INF), 0.0) << "camera " << a->camera << " frame " << a->index;
+    dark_images += cv::mean(b->image)[0] < 10.0 ? 1 : 0;
     ++images;
   }
   EXPECT_EQ(images, 60u);
+  EXPECT_EQ(dark_images, 12u);  // 6 frames x 2 cameras
 }
 
 TEST(SimulatorSource, UnknownParameterIsRejectedWithItsKeyPath) {

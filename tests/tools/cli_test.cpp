@@ -85,6 +85,29 @@ TEST_F(BadConfig, MissingProducer) {
                      "module 't' input 'pose' has no producer");
 }
 
+// `simulate --digest` prints, without writing anything, the digest a render of the same scenario carries.
+TEST(Cli, SimulateDigestIsTheRendersDigest) {
+  const std::string dir = test::scratchDir();
+  const std::string scenarios = std::string(MVP_SOURCE_DIR) + "/configs/scenarios";
+  std::ofstream(dir + "/tiny.yaml") << "base: " << scenarios << "/demo.yaml\nrig: {calibration: " << scenarios
+                                    << "/demo_rig/imucam.yaml, imu: " << scenarios
+                                    << "/demo_rig/imu.yaml, resolution_scale: 0.08}\nduration_s: 2.0\n";
+  const Result digest = runCli("-q simulate --scenario " + dir + "/tiny.yaml --seed 3 --digest");
+  ASSERT_EQ(digest.exit_code, 0) << digest.output;
+  ASSERT_EQ(digest.output.size(), 9u) << digest.output;  // 8 hex digits and a newline
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "only the scenario file";
+  const Result render = runCli("-q simulate --scenario " + dir + "/tiny.yaml --seed 3 --out " + dir + "/data");
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  EXPECT_EQ(readJsonFile(dir + "/data/scenario.json")["digest"].get<std::string>() + "\n", digest.output);
+
+  const Result no_out = runCli("-q simulate --scenario " + dir + "/tiny.yaml");
+  EXPECT_EQ(no_out.exit_code, 1);
+  EXPECT_EQ(lineCount(no_out.output), 1u) << no_out.output;
+  EXPECT_NE(no_out.output.find("needs --out"), std::string::npos) << no_out.output;
+  EXPECT_NE(runCli("-q simulate --scenario " + dir + "/tiny.yaml --digest --out " + dir + "/x").exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x"));
+}
+
 TEST(Cli, MissingDatasetIsAOneLineError) {
   const std::string dir = test::scratchDir();
   const Result result = runCli("-q run --config " + kConfig + " --dataset " + dir + "/absent --out " + dir + "/run");

@@ -2,9 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <algorithm>
 #include <future>
 #include <memory>
 #include <sstream>
@@ -91,10 +91,6 @@ Scenario scenarioOf(const SimulateOptions& options) {
   if (options.duration_s) scenario.duration_s = *options.duration_s;
   return scenario;
 }
-
-}  // namespace
-
-namespace {
 
 // The frames whose pixels the digest holds: spread evenly over the sequence, a few seconds of rendering.
 constexpr std::size_t kDigestFrames = 12;

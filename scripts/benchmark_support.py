@@ -45,9 +45,11 @@ def dataset(binary, cache, scenario, seed=None):
     if folder.exists():
         now = subprocess.run([str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--digest", *seed_args]],
                              check=True, capture_output=True, text=True).stdout.strip()
-        if _digest(folder) == now:
+        cached = _digest(folder)
+        if cached == now:
             return folder
-        print(f"{folder}: stale or unfinished render (the simulator now makes another one), rendering again", flush=True)
+        why = "the simulator now makes another one" if cached else "unfinished, or older than render digests"
+        print(f"{folder}: stale render ({why}), rendering again", flush=True)
         shutil.rmtree(folder)
     run([binary, "simulate", "--scenario", scenario, "--out", folder, *seed_args])
     return folder

@@ -43,10 +43,10 @@ def dataset(binary, cache, scenario, seed=None):
     folder = pathlib.Path(cache) / (scenario if seed is None else f"{scenario}__seed{seed}")
     seed_args = [] if seed is None else ["--seed", seed]
     if folder.exists():
-        now = subprocess.run([str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--digest", *seed_args]],
-                             check=True, capture_output=True, text=True).stdout.strip()
         cached = _digest(folder)
-        if cached == now:
+        if cached and cached == subprocess.run(
+                [str(c) for c in [binary, "-q", "simulate", "--scenario", scenario, "--digest", *seed_args]],
+                check=True, capture_output=True, text=True).stdout.strip():
             return folder
         why = "the simulator now makes another one" if cached else "unfinished, or older than render digests"
         print(f"{folder}: stale render ({why}), rendering again", flush=True)

@@ -134,6 +134,11 @@ std::string viewText(std::size_t frame, std::size_t camera, const RenderedView& 
          stableHash(bytesOf(view.labels)) + '\n';
 }
 
+// The digest of a site and the lines of its digest frames' views.
+std::string siteDigest(const SimulatedSite& site, const std::string& view_lines) {
+  return stableHash(siteText(site) + view_lines);
+}
+
 }  // namespace
 
 std::string simulatedSiteDigest(const SimulateOptions& options) {
@@ -150,7 +155,7 @@ std::string simulatedSiteDigest(const SimulateOptions& options) {
   for (const std::size_t f : digestFrames(site.frame_times.size())) {
     for (std::size_t c = 0; c < site.rig.rig.cameras.size(); ++c) views += viewText(f, c, frames.render(c, f));
   }
-  return stableHash(siteText(site) + views);
+  return siteDigest(site, views);
 }
 
 SimulateSummary simulateToDataset(const SimulateOptions& options) {
@@ -207,7 +212,7 @@ SimulateSummary simulateToDataset(const SimulateOptions& options) {
     }
     if (pending.valid()) pending.get();
     summary.render_seconds = secondsSince(render_start);
-    summary.digest = stableHash(siteText(site) + digest_views);
+    summary.digest = siteDigest(site, digest_views);
   }
   writer.finish(options.render ? stamps : std::vector<std::int64_t>{});
   if (options.measurements) {

@@ -27,14 +27,18 @@ SiteFrames::SiteFrames(const SimulatedSite& site, const RenderOptions& options)
   }
 }
 
+double SiteFrames::sinceStart(std::size_t frame) const {
+  return site_.frame_times.at(frame) - site_.frame_times.front();
+}
+
 bool SiteFrames::dark(std::size_t frame) const {
   double brightness = 1.0;
-  return site_.scenario.faults.isDark(site_.frame_times.at(frame) - site_.frame_times.front(), &brightness);
+  return site_.scenario.faults.isDark(sinceStart(frame), &brightness);
 }
 
 RenderedView SiteFrames::render(std::size_t camera, std::size_t frame) const {
   const FaultParams& faults = site_.scenario.faults;
-  const double since_start = site_.frame_times.at(frame) - site_.frame_times.front();
+  const double since_start = sinceStart(frame);
   const TexturelessInterval* plain = faults.texturelessAt(since_start);
   const SiteRenderer& renderer =
       plain ? *plain_renderers_[static_cast<std::size_t>(plain - faults.textureless.data())] : renderer_;

@@ -23,6 +23,8 @@ class SiteFrames {
   bool dark(std::size_t frame) const;
 
  private:
+  double sinceStart(std::size_t frame) const;  // seconds from the first frame, the faults' time base
+
   const SimulatedSite& site_;
   SiteRenderer renderer_;
   std::vector<std::unique_ptr<SiteRenderer>> plain_renderers_;  // one per textureless interval

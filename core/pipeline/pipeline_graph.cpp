@@ -100,7 +100,7 @@ void PipelineGraph::connect(const std::string& config_file) {
                           typeLabel(type));
         }
       }
-      subscribers_[in.topic].push_back(i);
+      subscribers_[in.topic].push_back({i, in.feedback});
     }
   }
 }
@@ -151,7 +151,7 @@ void PipelineGraph::runSequential(bool show_progress) {
     void emit(const std::string& topic, MessagePtr message) override {
       const auto it = graph->subscribers_.find(topic);
       if (it == graph->subscribers_.end()) return;
-      for (std::size_t node : it->second) queue->push_back({node, topic, message});
+      for (const Subscriber& subscriber : it->second) queue->push_back({subscriber.node, topic, message});
     }
   } emitter;
   emitter.graph = this;
@@ -191,25 +191,27 @@ void PipelineGraph::runSequential(bool show_progress) {
 
 namespace {
 
-// Unbounded FIFO for one worker. Back-pressure is applied at the source instead (bounded messages in
-// flight), so feedback edges between modules can never deadlock on full queues.
+// Unbounded FIFO for one worker, with a lane for feedback inputs that is served first. Back-pressure is
+// applied at the source instead (bounded messages in flight), so feedback edges between modules can
+// never deadlock on full queues.
 template <typename T>
 class WorkQueue {
  public:
-  void push(T item) {
+  void push(T item, bool feedback) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      items_.push_back(std::move(item));
+      (feedback ? feedback_ : items_).push_back(std::move(item));
     }
     ready_.notify_one();
   }
   // Blocks until an item or close(); false when closed and empty.
   bool pop(T* item) {
     std::unique_lock<std::mutex> lock(mutex_);
-    ready_.wait(lock, [&] { return closed_ || !items_.empty(); });
-    if (items_.empty()) return false;
-    *item = std::move(items_.front());
-    items_.pop_front();
+    ready_.wait(lock, [&] { return closed_ || !items_.empty() || !feedback_.empty(); });
+    std::deque<T>& lane = feedback_.empty() ? items_ : feedback_;
+    if (lane.empty()) return false;
+    *item = std::move(lane.front());
+    lane.pop_front();
     return true;
   }
   void close() {
@@ -223,7 +225,7 @@ class WorkQueue {
  private:
   std::mutex mutex_;
   std::condition_variable ready_;
-  std::deque<T> items_;
+  std::deque<T> items_, feedback_;
   bool closed_ = false;
 };
 
@@ -250,9 +252,9 @@ void PipelineGraph::runThreaded(bool show_progress) {
     void emit(const std::string& topic, MessagePtr message) override {
       const auto it = graph->subscribers_.find(topic);
       if (it == graph->subscribers_.end()) return;
-      for (std::size_t node : it->second) {
+      for (const Subscriber& subscriber : it->second) {
         in_flight->fetch_add(1);
-        (*queues)[node].push({topic, message});
+        (*queues)[subscriber.node].push({topic, message}, subscriber.feedback);
       }
     }
   } emitter;

@@ -36,9 +36,9 @@ class PipelineGraph {
     double busy_s = 0.0;
     double cpu_s = 0.0;
   };
-  struct Subscription {
+  struct Subscriber {
     std::size_t node;
-    std::string topic;
+    bool feedback = false;  // the input is a feedbackPort
   };
 
   void connect(const std::string& source_name);
@@ -48,7 +48,7 @@ class PipelineGraph {
   std::vector<Node> nodes_;
   SourceModule* source_ = nullptr;
   std::size_t source_index_ = 0;
-  std::map<std::string, std::vector<std::size_t>> subscribers_;  // topic -> node indices
+  std::map<std::string, std::vector<Subscriber>> subscribers_;  // topic -> its subscribers
 };
 
 }  // namespace mvp

@@ -43,7 +43,7 @@ class VisualInertialSlamModule : public Module {
   }
 
   std::vector<PortSpec> inputs() const override {
-    return {port<ImuMessage>("imu"), port<ImageMessage>("image"), port<PlanCorrectionMessage>("plan_correction", true)};
+    return {port<ImuMessage>("imu"), port<ImageMessage>("image"), feedbackPort<PlanCorrectionMessage>("plan_correction")};
   }
   std::vector<PortSpec> outputs() const override {
     return {port<PoseMessage>("pose"), port<MapViewMessage>("map_view"), port<KeyFramePosesMessage>("keyframe_poses")};

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <mutex>
+#include <numeric>
 
 namespace mvp {
 namespace {
@@ -100,6 +104,66 @@ class Feedback : public Module {
   }
 };
 
+// Sends one "correction" back once it has seen the number `last` (so every number is queued by then).
+class Corrector : public Module {
+ public:
+  static void reset() {
+    const std::lock_guard lock(mutex());
+    sent() = false;
+  }
+  // Whether the correction went out within a few seconds.
+  static bool waitUntilSent() {
+    std::unique_lock lock(mutex());
+    return condition().wait_for(lock, std::chrono::seconds(10), [] { return sent(); });
+  }
+  void configure(const ConfigNode& params) override { last_ = params.get<int>("last"); }
+  std::vector<PortSpec> inputs() const override { return {port<Number>("numbers")}; }
+  std::vector<PortSpec> outputs() const override { return {port<Number>("correction")}; }
+  void process(const std::string&, const MessagePtr& message, Emitter& out) override {
+    if (static_cast<const Number&>(*message).value != last_) return;
+    auto correction = std::make_shared<Number>();
+    correction->value = 1000;
+    out.emit("correction", correction);
+    {
+      const std::lock_guard lock(mutex());
+      sent() = true;
+    }
+    condition().notify_all();
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::condition_variable& condition() {
+    static std::condition_variable c;
+    return c;
+  }
+  static bool& sent() {
+    static bool value = false;
+    return value;
+  }
+  int last_ = 0;
+};
+
+// Records "numbers" and the feedback input "correction" (as its negative) in the order served; its first
+// number waits until the correction was sent, so the rest of the numbers are queued behind it.
+class CorrectedSink : public Module {
+ public:
+  static std::vector<int>& seen() {
+    static std::vector<int> values;
+    return values;
+  }
+  void configure(const ConfigNode&) override {}
+  std::vector<PortSpec> inputs() const override { return {port<Number>("numbers"), feedbackPort<Number>("correction")}; }
+  void process(const std::string& topic, const MessagePtr& message, Emitter&) override {
+    if (seen().empty()) EXPECT_TRUE(Corrector::waitUntilSent());
+    const int value = static_cast<const Number&>(*message).value;
+    seen().push_back(topic == "correction" ? -value : value);
+  }
+};
+
 class Thrower : public Module {
  public:
   void configure(const ConfigNode&) override {}
@@ -116,6 +180,8 @@ MVP_REGISTER_MODULE(TextReader, "test_text_reader");
 MVP_REGISTER_MODULE(WordReader, "test_word_reader");
 MVP_REGISTER_MODULE(Feedback, "test_feedback");
 MVP_REGISTER_MODULE(Thrower, "test_thrower");
+MVP_REGISTER_MODULE(Corrector, "test_corrector");
+MVP_REGISTER_MODULE(CorrectedSink, "test_corrected_sink");
 
 std::vector<int> runGraph(const std::string& yaml, int threads) {
   Collector::seen().clear();
@@ -211,6 +277,31 @@ modules:
   // Each number n arrives as n and n+1000 on "numbers", and scaled both times.
   EXPECT_EQ(threaded.size(), 200u * 4u + 1u);
   EXPECT_EQ(sequential.size(), threaded.size());
+}
+
+TEST(PipelineGraph, AFeedbackInputIsServedAheadOfTheQueuedMessages) {
+  const std::string yaml = R"(
+modules:
+  - {name: src, type: test_counting_source, params: {count: 20}}
+  - {name: sink, type: test_corrected_sink}
+  - {name: corrector, type: test_corrector, params: {last: 20}}
+)";
+  Corrector::reset();
+  CorrectedSink::seen().clear();
+  Config config = Config::fromString(yaml, "graph.yaml");
+  PipelineGraph graph(config.root());
+  graph.start(RunContext{});
+  graph.run(2, false);
+  // Numbers 2..20 waited in the sink's queue when the correction came (1 too, unless the sink had taken
+  // it already): it is served before them, the numbers in their order.
+  std::vector<int> seen = CorrectedSink::seen();
+  const auto correction = std::find(seen.begin(), seen.end(), -1000);
+  ASSERT_NE(correction, seen.end());
+  EXPECT_LE(correction - seen.begin(), 1);
+  seen.erase(correction);
+  std::vector<int> numbers(20);
+  std::iota(numbers.begin(), numbers.end(), 1);
+  EXPECT_EQ(seen, numbers);
 }
 
 TEST(PipelineGraph, ModuleErrorStopsTheRunInBothModes) {

@@ -1,5 +1,6 @@
 #include "frontend/mapping/local_bundle_adjustment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <optional>
@@ -97,8 +98,11 @@ class VisualTerms {
     for (const Link& link : links_) {
       const std::optional<double> e = whitenedSquaredError(link.in_graph ? graph.factor(*link.in_graph) : *link.aside, values);
       if (e && *e <= params_.chi2_threshold) continue;
-      // The point may already be gone with its last observation.
+      // The point may already be gone with its last observation, or (an unlocked solve) the observation
+      // fused away meanwhile.
       if (!map_.hasMapPoint(link.point)) continue;
+      const std::vector<Observation>& observations = map_.mapPoint(link.point).observations;
+      if (std::find(observations.begin(), observations.end(), link.observation) == observations.end()) continue;
       map_.eraseObservation(link.point, link.observation);
       ++removed;
       touched.insert(link.point);
@@ -275,14 +279,17 @@ LocalBundleAdjustmentSummary localInertialBundleAdjustment(Map& map, const std::
     summary.discarded = true;
     return summary;
   }
+  std::map<KeyFrameId, SE3> moved;
   for (const KeyFrameId id : window) {
     if (!map.hasKeyFrame(id)) continue;
     KeyFrame& kf = map.keyFrame(id);
+    moved.emplace(id, values.pose(X(id)) * kf.T_world_imu.inverse());
     kf.T_world_imu = values.pose(X(id));
     kf.velocity = values.velocity(V(id));
     kf.bias = values.bias(B(id));
   }
   summary.observations_removed = visual.writeBack(graph, values);
+  if (unlocked && unlocked->after_write_back) unlocked->after_write_back(moved, visual.points());
   return summary;
 }
 

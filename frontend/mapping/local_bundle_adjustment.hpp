@@ -20,8 +20,12 @@
 // takes the locks itself: it reads the map under a shared lock, solves holding none (tracking goes on)
 // and writes back under the unique lock, unless `still_valid`, asked under that lock, says the map was
 // moved meanwhile (a plan correction): the solution is then dropped. Points and observations erased
-// meanwhile are skipped.
+// meanwhile are skipped. `after_write_back`, when set, is called under that lock once the solution is
+// written, with each written keyframe's motion (new pose * old pose^-1) and the points the solve held:
+// what was added to the map meanwhile can follow.
 #include <functional>
+#include <map>
+#include <set>
 #include <vector>
 
 #include "core/config/config.hpp"
@@ -52,6 +56,7 @@ struct LocalBundleAdjustmentParams {
 
 struct UnlockedSolve {
   std::function<bool()> still_valid;
+  std::function<void(const std::map<KeyFrameId, SE3>& moved, const std::set<MapPointId>& points)> after_write_back;
 };
 
 struct LocalBundleAdjustmentSummary {

@@ -14,6 +14,7 @@
 #include "core/geometry/gravity.hpp"
 #include "core/io/project_file.hpp"
 #include "frontend/inertial/inertial_alignment.hpp"
+#include "frontend/mapping/solve_followers.hpp"
 #include "frontend/matching/projection_matcher.hpp"
 #include "frontend/merging/inertial_map_merge.hpp"
 #include "frontend/slam/plan_correction.hpp"
@@ -68,6 +69,7 @@ VisualInertialSlam::VisualInertialSlam(const Rig& rig, const VisualInertialSlamP
 }
 
 VisualInertialSlam::~VisualInertialSlam() {
+  joinGlobalBundleAdjustment();
   if (!mapper_.joinable()) return;
   {
     const std::lock_guard lock(queue_mutex_);
@@ -191,10 +193,12 @@ void VisualInertialSlam::waitForMapping() {
   if (loop_pending_) applyPendingLoop();
 }
 
+// Local mapping idle (with it, no full BA can start) and the running full BA finished.
 void VisualInertialSlam::drainMappingQueue() {
   std::unique_lock lock(queue_mutex_);
   queue_changed_.wait(lock, [&] { return queue_.empty() || stop_mapping_; });
   lock.unlock();
+  joinGlobalBundleAdjustment();
   rethrowMappingFailure();
 }
 
@@ -712,40 +716,41 @@ void VisualInertialSlam::localMapping(Map& map, KeyFrameId keyframe) {
   }
 
   const std::size_t moves = map_moves_.load();
-  const UnlockedSolve unlocked{[&] { return map_moves_.load() == moves; }};
-  try {
-    if (inertial_initialized_) {
-      std::vector<KeyFrameId> window;
-      {
-        const std::shared_lock lock(map.mutex());
-        window = keyFrameChain(map, keyframe, static_cast<std::size_t>(params_.local_ba_window));
-      }
-      const LocalBundleAdjustmentSummary s = localInertialBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
-      if (s.discarded) ++counters_.local_ba_discarded;
-    } else {
-      std::vector<KeyFrameId> window{keyframe};
-      {
-        const std::shared_lock lock(map.mutex());
-        for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
-          if (window.size() >= static_cast<std::size_t>(params_.local_ba_window)) break;
-          window.push_back(id);
+  const UnlockedSolve unlocked{[&] { return map_moves_.load() == moves; }, nullptr};
+  // While the full BA runs, it holds the map's keyframes and their preintegrations: points only.
+  if (!global_ba_running_) {
+    try {
+      if (inertial_initialized_) {
+        std::vector<KeyFrameId> window;
+        {
+          const std::shared_lock lock(map.mutex());
+          window = keyFrameChain(map, keyframe, static_cast<std::size_t>(params_.local_ba_window));
         }
+        const LocalBundleAdjustmentSummary s = localInertialBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
+        if (s.discarded) ++counters_.local_ba_discarded;
+      } else {
+        std::vector<KeyFrameId> window{keyframe};
+        {
+          const std::shared_lock lock(map.mutex());
+          for (const auto& [id, shared] : map.covisibleKeyFrames(keyframe)) {
+            if (window.size() >= static_cast<std::size_t>(params_.local_ba_window)) break;
+            window.push_back(id);
+          }
+        }
+        const LocalBundleAdjustmentSummary s = localBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
+        if (s.discarded) ++counters_.local_ba_discarded;
       }
-      const LocalBundleAdjustmentSummary s = localBundleAdjustment(map, window, rig_, params_.local_ba, &unlocked);
-      if (s.discarded) ++counters_.local_ba_discarded;
+    } catch (const Error& e) {
+      spdlog::debug("local BA skipped: {}", e.what());
     }
-  } catch (const Error& e) {
-    spdlog::debug("local BA skipped: {}", e.what());
   }
-  // The full BA after a loop or a merge, solved holding no lock as the local BA is (it takes seconds on
-  // a long map, and tracking goes on meanwhile); tried again at the next keyframe when the map moved.
-  if (global_ba_pending_.exchange(false)) {
-    const std::size_t before_ba = map_moves_.load();
-    const UnlockedSolve unlocked_ba{[&] { return map_moves_.load() == before_ba; }};
-    if (fullInertialBundleAdjustment(map, keyframe, &unlocked_ba).discarded) global_ba_pending_ = true;
-  }
+  startPendingGlobalBundleAdjustment(map, keyframe);
 
   const std::unique_lock lock(map.mutex());
+  if (global_ba_running_) {
+    if (loop_detector_ && map.hasKeyFrame(keyframe)) loop_detector_->add(map.keyFrame(keyframe));
+    return;
+  }
   if (!inertial_initialized_) {
     tryInertialInitialization(map, keyframe);
   } else if (scale_from_seed_ || seed_scale_unconfirmed_) {
@@ -987,6 +992,53 @@ LocalBundleAdjustmentSummary VisualInertialSlam::fullInertialBundleAdjustment(Ma
   return s;
 }
 
+// The full BA after a loop or a merge takes seconds on a long map; it is solved holding no lock as the
+// local BA is, and tried again at the next keyframe when the map moved meanwhile. Threaded, it runs on
+// its own thread, as ORB-SLAM3's loop closing runs it beside local mapping: run by local mapping, it
+// held local mapping for its seconds, tracking got no new points and was lost (floor_1 seed 3: 2.7 s
+// after the loop at 101 s, then a new map put back by dead reckoning). Meanwhile local mapping only
+// makes points (its BA, keyframe culling and IMU refinements would change what the full BA holds), and
+// what it adds follows the solution (solve_followers.hpp).
+void VisualInertialSlam::startPendingGlobalBundleAdjustment(Map& map, KeyFrameId keyframe) {
+  if (global_ba_running_ || !global_ba_pending_.exchange(false)) return;
+  if (!mapper_.joinable()) {
+    globalBundleAdjustment(map, keyframe);
+    return;
+  }
+  joinGlobalBundleAdjustment();  // the last one has finished
+  global_ba_running_ = true;
+  global_ba_ = std::thread([this, &map, keyframe] {
+    try {
+      globalBundleAdjustment(map, keyframe);
+    } catch (...) {
+      const std::lock_guard failure(queue_mutex_);
+      mapping_failure_ = std::current_exception();
+    }
+    global_ba_running_ = false;
+  });
+}
+
+void VisualInertialSlam::globalBundleAdjustment(Map& map, KeyFrameId keyframe) {
+  const std::size_t before = map_moves_.load();
+  const UnlockedSolve unlocked{[&] { return map_moves_.load() == before; },
+                               [&](const std::map<KeyFrameId, SE3>& moved, const std::set<MapPointId>& points) {
+                                 const FollowedSolve followed = followSolve(map, moved, points);
+                                 counters_.global_ba_followers += followed.keyframes;
+                                 if (followed.keyframes > 0) {
+                                   spdlog::debug("full inertial BA: {} keyframes and {} points made meanwhile follow it",
+                                                 followed.keyframes, followed.points);
+                                 }
+                               }};
+  ++counters_.global_bas;
+  if (!fullInertialBundleAdjustment(map, keyframe, &unlocked).discarded) return;
+  ++counters_.global_bas_discarded;
+  global_ba_pending_ = true;
+}
+
+void VisualInertialSlam::joinGlobalBundleAdjustment() {
+  if (global_ba_.joinable()) global_ba_.join();
+}
+
 void VisualInertialSlam::resetMap() {
   waitForMapping();
   spdlog::debug("tracking lost for more than {} s: starting a new map", params_.max_lost_s);
@@ -1171,6 +1223,9 @@ nlohmann::json VisualInertialSlam::statistics() const {
           {"time_tracking_s", counters_.tracking_s},
           {"local_mapping_thread", mapper_.joinable()},
           {"local_ba_discarded", counters_.local_ba_discarded},
+          {"global_bas", counters_.global_bas},
+          {"global_bas_discarded", counters_.global_bas_discarded},
+          {"global_ba_followers", counters_.global_ba_followers},
           {"time_local_mapping_s", counters_.mapping_s}};
 }
 

@@ -292,6 +292,11 @@ class VisualInertialSlam {
   // Every keyframe of `newest`'s IMU chain; without `unlocked` the caller holds the map's unique lock.
   LocalBundleAdjustmentSummary fullInertialBundleAdjustment(Map& map, KeyFrameId newest,
                                                             const UnlockedSolve* unlocked = nullptr);
+  // The full BA a loop or a merge asked for, from local mapping at `keyframe`: threaded, on its own
+  // thread; single-threaded, in place.
+  void startPendingGlobalBundleAdjustment(Map& map, KeyFrameId keyframe);
+  void globalBundleAdjustment(Map& map, KeyFrameId keyframe);
+  void joinGlobalBundleAdjustment();
   void resetMap();
   // Once the new map is inertial, moves it into the map given up before it (tracking's thread, with
   // local mapping idle).
@@ -377,6 +382,8 @@ class VisualInertialSlam {
   std::atomic<bool> loop_pending_ = false;
   std::vector<LoopEdge> loop_edges_;
   std::atomic<bool> global_ba_pending_ = false;
+  std::atomic<bool> global_ba_running_ = false;  // threaded: its thread has not finished
+  std::thread global_ba_;
   // The maps given up while inertial and merged into none, searched for revisits (merge_maps).
   std::vector<MapId> earlier_maps_;
 
@@ -393,6 +400,7 @@ class VisualInertialSlam {
     std::size_t keyframes_while_lost = 0, relocalization_attempts = 0, relocalized = 0;
     std::size_t keyframes = 0, points_created = 0, points_culled = 0, inertial_init_attempts = 0;
     std::size_t points_fused = 0, fusion_observations = 0, fusions_refused = 0, local_ba_discarded = 0,
+                global_bas = 0, global_bas_discarded = 0, global_ba_followers = 0,
                 keyframes_culled = 0;
     std::size_t plan_corrections = 0, plan_corrections_ignored = 0, plan_keyframes_moved = 0;
     std::size_t maps_merged = 0, merges_refused = 0, maps_merged_by_place = 0;

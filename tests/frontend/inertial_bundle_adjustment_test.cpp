@@ -5,6 +5,7 @@
 
 #include <map>
 #include <random>
+#include <set>
 
 #include "core/error.hpp"
 #include "frontend/mapping/local_bundle_adjustment.hpp"
@@ -119,6 +120,37 @@ TEST(LocalInertialBundleAdjustment, TheWholeChainHoldsItsFirstPoseAndAPriorOnIts
   for (std::size_t k = 0; k < s.keyframes.size(); ++k) {
     EXPECT_LT((s.map.keyFrame(s.keyframes[k]).velocity - s.truth[k].velocity).norm(), 0.01) << "keyframe " << k;
   }
+}
+
+// The unlocked solve tells, under the lock it wrote with, how each window keyframe moved and which points
+// it held: what tracking and local mapping added meanwhile can follow (solve_followers.hpp).
+TEST(LocalInertialBundleAdjustment, AnUnlockedSolveReportsWhatItMovedUnderTheWriteLock) {
+  Scene s;
+  const std::vector<KeyFrameId> window(s.keyframes.end() - 4, s.keyframes.end());
+  std::map<KeyFrameId, SE3> before;
+  for (const KeyFrameId id : window) {
+    KeyFrame& kf = s.map.keyFrame(id);
+    kf.T_world_imu = kf.T_world_imu * SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.02, -0.01, 0.01));
+    before.emplace(id, kf.T_world_imu);
+  }
+  std::map<KeyFrameId, SE3> moved;
+  std::set<MapPointId> points;
+  const UnlockedSolve unlocked{[] { return true; },
+                               [&](const std::map<KeyFrameId, SE3>& m, const std::set<MapPointId>& p) {
+                                 EXPECT_FALSE(s.map.mutex().try_lock_shared());
+                                 moved = m;
+                                 points = p;
+                               }};
+  const LocalBundleAdjustmentSummary summary = localInertialBundleAdjustment(s.map, window, s.rig, {}, &unlocked);
+  ASSERT_EQ(moved.size(), window.size());
+  EXPECT_EQ(points.size(), summary.points);
+  for (const KeyFrameId id : window) {
+    const SE3& after = s.map.keyFrame(id).T_world_imu;
+    EXPECT_TRUE((moved.at(id) * before.at(id)).matrix().isApprox(after.matrix(), 1e-9)) << id;
+    EXPECT_GT((after.translation() - before.at(id).translation()).norm(), 1e-4) << id;  // the solve moved it
+  }
+  EXPECT_TRUE(s.map.mutex().try_lock());
+  s.map.mutex().unlock();
 }
 
 // Step 3 of the plan integration: a keyframe's stored plan target pulls it across its wall's normal.

@@ -145,7 +145,7 @@ TEST(LocalBundleAdjustment, AnUnlockedSolveWritesBackOnlyWhileTheMapStayedPut) {
       EXPECT_FALSE(s.map.mutex().try_lock_shared());
       asked = true;
       return !moved;
-    }};
+    }, nullptr};
     const LocalBundleAdjustmentSummary summary = localBundleAdjustment(s.map, window, s.rig, {}, &unlocked);
     EXPECT_TRUE(asked);
     EXPECT_EQ(summary.discarded, moved);

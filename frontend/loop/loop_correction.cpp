@@ -67,9 +67,7 @@ LoopWriteBack applyLoopSolution(Map& map, const LoopSolution& solution) {
     const auto it = deltas.find(id);
     const SE3& delta = it != deltas.end() ? it->second : written.newest_delta;
     if (it == deltas.end()) deltas.emplace(id, delta);
-    KeyFrame& kf = map.keyFrame(id);
-    kf.T_world_imu = delta * kf.T_world_imu;
-    kf.velocity = delta.rotation() * kf.velocity;
+    map.keyFrame(id).move(delta);
     ++written.keyframes_moved;
   }
   for (const auto& [id, unused] : map.mapPoints()) {
@@ -81,8 +79,7 @@ LoopWriteBack applyLoopSolution(Map& map, const LoopSolution& solution) {
       it = deltas.find(newest);
     }
     if (it == deltas.end()) continue;
-    point.position = it->second * point.position;
-    point.normal = it->second.rotation() * point.normal;
+    point.move(it->second);
     ++written.points_moved;
   }
   return written;

@@ -36,6 +36,11 @@ struct KeyFrame {
   };
   std::optional<PlanPrior> plan_prior;
 
+  // A motion of the world (loop, plan or BA correction): the pose and the velocity follow it.
+  void move(const SE3& motion) {
+    T_world_imu = motion * T_world_imu;
+    velocity = motion.rotation() * velocity;
+  }
   // Pose of rig camera `camera` in the world.
   SE3 T_world_cam(const SE3& T_imu_cam) const { return T_world_imu * T_imu_cam; }
   // The body state, as the IMU predicts from.

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/geometry/se3.hpp"
 #include "frontend/features/scale_pyramid.hpp"
 #include "frontend/map/map_ids.hpp"
 
@@ -26,6 +27,11 @@ struct MapPoint {
   int found = 1;
 
   int creatingCamera() const { return reference.camera; }
+  // A motion of the world (loop, plan or BA correction): the position and the viewing direction follow it.
+  void move(const SE3& motion) {
+    position = motion * position;
+    normal = motion.rotation() * normal;
+  }
   // The pyramid level at which a camera `distance` metres away should detect the point.
   int predictLevel(double distance, const ScalePyramid& pyramid) const;
 };

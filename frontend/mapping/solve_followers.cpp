@@ -15,8 +15,7 @@ FollowedSolve followSolve(Map& map, const std::map<KeyFrameId, SE3>& moved, cons
     const auto previous = kf.previous ? motions.find(*kf.previous) : motions.end();
     if (previous == motions.end()) continue;
     const SE3 motion = previous->second;
-    kf.T_world_imu = motion * kf.T_world_imu;
-    kf.velocity = motion.rotation() * kf.velocity;
+    kf.move(motion);
     motions.emplace(id, motion);
     ++followed.keyframes;
   }
@@ -25,8 +24,7 @@ FollowedSolve followSolve(Map& map, const std::map<KeyFrameId, SE3>& moved, cons
     MapPoint& point = map.mapPoint(id);
     const auto motion = motions.find(point.reference.keyframe);
     if (motion == motions.end()) continue;
-    point.position = motion->second * point.position;
-    point.normal = motion->second.rotation() * point.normal;
+    point.move(motion->second);
     ++followed.points;
   }
   return followed;

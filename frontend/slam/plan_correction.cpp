@@ -28,8 +28,7 @@ PlanCorrectionSummary applyPlanCorrection(Map& map, const PlanCorrectionMessage&
   const std::map<KeyFrameId, SE3> applied = keyframeDeltas(correction, ids);
   for (const auto& [id, delta] : applied) {
     KeyFrame& kf = map.keyFrame(id);
-    kf.T_world_imu = delta * kf.T_world_imu;
-    kf.velocity = delta.rotation() * kf.velocity;
+    kf.move(delta);
     // An earlier wall's target moves with its keyframe: left where it was, it would pull the keyframe
     // back from this correction in every later BA (along this wall's normal and in yaw).
     if (kf.plan_prior) kf.plan_prior->target = delta * kf.plan_prior->target;
@@ -50,8 +49,7 @@ PlanCorrectionSummary applyPlanCorrection(Map& map, const PlanCorrectionMessage&
       }
     }
     if (!delta) continue;
-    point.position = *delta * point.position;
-    point.normal = delta->rotation() * point.normal;
+    point.move(*delta);
     ++summary.points_moved;
   }
   for (const PlanPriorTarget& prior : correction.priors) {
